@@ -49,12 +49,12 @@ namespace fsci::transfer
 
   struct FiniteElementMesh
   {
-    int dim = 0; // 2 or 3; points have `dim` coordinates
-    std::vector<double> points;       // dim * n_nodes
-    std::vector<CellType> cell_types; // n_cells
-    std::vector<Index> cell_offsets;  // n_cells + 1, into cell_nodes
-    std::vector<Index> cell_nodes;
-    std::string name = "solid mesh";  // used in error messages
+    int                   dim = 0;      // 2 or 3; points have `dim` coordinates
+    std::vector<double>   points;       // dim * n_nodes
+    std::vector<CellType> cell_types;   // n_cells
+    std::vector<Index>    cell_offsets; // n_cells + 1, into cell_nodes
+    std::vector<Index>    cell_nodes;
+    std::string           name = "solid mesh"; // used in error messages
 
     Index
     n_nodes() const
@@ -73,26 +73,26 @@ namespace fsci::transfer
 
   struct PolyhedralMesh
   {
-    int dim = 0; // 2 or 3
-    std::vector<double> points; // dim * n_points
+    int                 dim = 0; // 2 or 3
+    std::vector<double> points;  // dim * n_points
     // 2D: each cell is one convex polygon, its vertex loop counter-clockwise
     //     in cell_vertices[cell_offsets[c] .. cell_offsets[c+1]).
     // 3D: each cell is a list of faces in cell_faces[cell_offsets[c] ..
     //     cell_offsets[c+1]); face f has the vertex loop
     //     face_vertices[face_offsets[f] .. face_offsets[f+1]), oriented
     //     either way (orientation is recovered from the cell centre).
-    std::vector<Index> cell_offsets; // n_cells + 1
+    std::vector<Index> cell_offsets;  // n_cells + 1
     std::vector<Index> cell_vertices; // 2D only
     std::vector<Index> cell_faces;    // 3D only
     std::vector<Index> face_offsets;  // 3D only, n_faces + 1
     std::vector<Index> face_vertices; // 3D only
-    std::string name = "fluid mesh";
+    std::string        name = "fluid mesh";
 
     Index
     n_cells() const
     {
-      return cell_offsets.empty() ? 0
-                                  : static_cast<Index>(cell_offsets.size() - 1);
+      return cell_offsets.empty() ? 0 :
+                                    static_cast<Index>(cell_offsets.size() - 1);
     }
     Index
     n_points() const
@@ -106,20 +106,27 @@ namespace fsci::transfer
   // no inverted or degenerate cell (non-positive measure, relative to the
   // cell's size). Throws InputError naming the mesh, the cell and the reason.
   // An empty mesh is an error too: a caller that means "no solid" passes none.
+  // The cells are checked on `threads` threads; the error reported is that
+  // of the smallest failing cell whatever their number.
   void
-  validate(const FiniteElementMesh &mesh);
+  validate(const FiniteElementMesh &mesh, int threads = 1);
   void
-  validate(const PolyhedralMesh &mesh);
+  validate(const PolyhedralMesh &mesh, int threads = 1);
 
   // The cells of a finite element mesh seen as convex polytopes, for a P0
   // space on them (a gmsh fluid mesh, or P0 targets in tests). Hexahedra with
-  // non-planar faces are not convex polytopes: they are rejected.
+  // non-planar faces are not convex polytopes: they are rejected. The result
+  // keeps the mesh's name unless that is the default "solid mesh" (then it is
+  // the polyhedral default "fluid mesh").
   PolyhedralMesh
   to_polyhedral(const FiniteElementMesh &mesh);
 
   // Measure (area in 2D, volume in 3D) of every cell.
+  // For finite element cells: the measure of the cell's split into
+  // simplices (see the projection header), which is the exact measure for
+  // planar faces.
   std::vector<double>
-  cell_measures(const FiniteElementMesh &mesh);
+  cell_measures(const FiniteElementMesh &mesh, int threads = 1);
   std::vector<double>
-  cell_measures(const PolyhedralMesh &mesh);
+  cell_measures(const PolyhedralMesh &mesh, int threads = 1);
 } // namespace fsci::transfer

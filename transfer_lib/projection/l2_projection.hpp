@@ -9,6 +9,47 @@
 //     mass matrix against it is diagonal and B_kj = ∫ psi_k phi_j.
 // T moves intensive quantities (velocity, temperature); the transpose moves
 // extensive ones (force, heat) so that their total is conserved exactly.
+//
+// Geometry. Every finite element cell is split into simplices (quadrilateral
+// -> 2 triangles, prism -> 3 tetrahedra, hexahedron -> 6 tetrahedra, or 12
+// around its centre when a face is warped; diagonals chosen by global node
+// numbers so that neighbours split shared faces alike). The split is the
+// cell exactly when its faces are planar. Each sub-simplex is clipped by the
+// half-spaces of the other side's convex cell (precomputed once per
+// polyhedral cell) or of the other side's sub-simplex, in a frame centred at
+// a node of the cell to keep the moments free of cancellation.
+//
+// Integration on a clipped piece. For simplices on both sides (P1 x P0,
+// P1 x P1, dual P1 x P0) the integrands are products of affine functions and
+// the exact moments of the piece (measure, first, second) give B with no
+// quadrature. A quadrilateral, hexahedron or prism is not affine in physical
+// coordinates in general: its Q1 (P1 x Q1) basis is evaluated at the points
+// of a simplex quadrature rule on the piece's sub-simplices, through a
+// Newton inverse of the cell map. The rule's degree is the sum of the two
+// sides' degrees on affine cells (P0: 0, P1: 1, quadrilateral and prism: 2,
+// hexahedron: 3), so B is exact up to round-off for parallelograms and
+// parallelepipeds; on distorted cells the error is that of the quadrature
+// (T 1 = 1 and the conservation identities hold exactly regardless).
+//
+// Dual basis of a nodal target: psi = D_K M_K^{-1} phi element by element
+// (element mass matrix M_K, its row sums D_K), so that
+// ∫_K psi_i phi_j = delta_ij ∫_K phi_i; on simplices psi_i = (d+2) phi_i - 1.
+// M_K is exact on cells whose split is exact; on cells with warped faces it
+// is integrated over the split with the assembly's quadrature, so that the
+// biorthogonality holds on the geometry that is actually integrated.
+//
+// Coverage. A P0 target cell c is covered if D_c > coverage_threshold |c|.
+// A nodal target dof k is covered only if its whole support (the cells
+// around node k) lies in the source domain, up to a relative 1e-9 for the
+// round-off of the clipping, and D_kk > coverage_threshold |support|: on a
+// partly covered support the dual basis function can integrate to nearly zero
+// or a negative value over the covered part, which would make D_kk^{-1}
+// unbounded. Uncovered dofs have empty rows of T (their rows of B are kept),
+// are counted by uncovered_target_dofs() and reported in warnings().
+//
+// Threads. The broad phase, the clipping and the row assembly run on
+// options.threads threads; every floating-point sum is done in an order that
+// does not depend on the number of threads, so the matrices are identical.
 #pragma once
 
 #include "transfer_lib/mesh/mesh.hpp"
@@ -49,7 +90,8 @@ namespace fsci::transfer
     int threads = 2;
     // A target degree of freedom whose D entry is below this fraction of the
     // measure of its support (cell or nodal patch) is treated as uncovered:
-    // its row of T is empty. Guards the division by a sliver overlap.
+    // its row of T is empty. Guards the division by a sliver overlap. (Nodal
+    // targets also need a fully covered support, see the top of this file.)
     double coverage_threshold = 1e-10;
   };
 
@@ -97,9 +139,12 @@ namespace fsci::transfer
     ~L2Projection();
 
     // Rebuild for moved points of the finite element mesh (same topology:
-    // the solid after a deformation). Keeps the memory and the sparsity
-    // pattern when the set of intersecting pairs is unchanged; returns
-    // whether it did (also in statistics().sparsity_reused).
+    // the solid after a deformation): the source of nodal_to_cellwise and
+    // nodal_to_nodal, the target of cellwise_to_nodal. The points are
+    // validated first (InputError, and the old points stay). Keeps the
+    // matrices' storage and overwrites their values in place when the
+    // sparsity pattern of B and T is unchanged; returns whether it did (also
+    // in statistics().sparsity_reused).
     bool
     update_points(const std::vector<double> &finite_element_points);
 

@@ -1,0 +1,101 @@
+// Internal to the projection: the functions that live on one cell of a pair,
+// evaluated in the pair's local frame (coordinates relative to an origin near
+// the cell, which keeps the second moments free of cancellation).
+//
+// - cell-wise P0: the constant 1;
+// - P1 on a simplex: the barycentric coordinates, affine;
+// - the dual basis of P1 on a simplex: (d + 2) lambda_i - 1, affine;
+// - Q1 on a quadrilateral or hexahedron, P1 x Q1 on a prism: the reference
+//   basis composed with the inverse of the cell map, found by Newton's
+//   method (not affine in physical coordinates unless the cell is a
+//   parallelogram or parallelepiped); optionally combined into the dual basis
+//   by coefficients computed once per cell (dual_coefficients).
+#pragma once
+
+#include "transfer_lib/mesh/cell_decomposition.hpp"
+#include "transfer_lib/mesh/mesh.hpp"
+
+#include <array>
+
+namespace fsci::transfer::internal
+{
+  constexpr int max_cell_nodes = 8;
+
+  using Point = std::array<double, 3>;
+
+  // Coefficients of the dual basis of a Q1/prism cell: psi_i = sum_l
+  // coefficients[i][l] phi_l, with coefficients = D M^{-1} for the element
+  // mass matrix M and its row sums D, so that
+  // ∫_K psi_i phi_j = delta_ij ∫_K phi_i.
+  // K is the region that the assembly integrates over: the union of the
+  // cell's sub-simplices. When that is the cell itself (split.exact), M is
+  // integrated exactly on the reference cell; otherwise (warped faces) with
+  // the assembly's own quadrature on the sub-simplices, so that the
+  // biorthogonality holds on the clipped geometry up to that quadrature's
+  // error instead of failing by the order of the warp.
+  using DualCoefficients = std::array<double, max_cell_nodes * max_cell_nodes>;
+
+  // `nodes`: the cell's nodes and, if split.uses_centre, its centre at
+  // index cell_centre.
+  DualCoefficients
+  dual_coefficients(CellType                 type,
+                    const Point             *nodes,
+                    const CellDecomposition &split);
+
+  // Degree of the nodal functions of a cell type as polynomials in physical
+  // coordinates on an affine cell (see CellFunctions::degree).
+  int
+  polynomial_degree(CellType type);
+
+  struct CellMapLinearisation
+  {
+    bool                 affine = false;
+    Point                reference_centre{};
+    Point                mapped_centre{};
+    std::array<Point, 3> inverse_jacobian{}; // rows
+  };
+
+  CellMapLinearisation
+  linearise(CellType type, const Point *nodes);
+
+  struct CellFunctions
+  {
+    int n_functions = 0;
+    // Degree of the functions as polynomials in physical coordinates on an
+    // affine cell: 0 (P0), 1 (simplex), 2 (quadrilateral, prism),
+    // 3 (hexahedron). Products are integrated with the sum of the degrees.
+    int  degree = 0;
+    bool affine = true;
+
+    // Affine case: value_i(x) = constant[i] + gradient[i] · x.
+    std::array<double, max_cell_nodes> constant{};
+    std::array<Point, max_cell_nodes>  gradient{};
+
+    // Non-affine case.
+    CellType                          type = CellType::triangle;
+    int                               dim  = 0;
+    std::array<Point, max_cell_nodes> nodes{};
+    const DualCoefficients           *dual = nullptr;
+    // The cell map linearised at the reference centre: its exact inverse
+    // when the map is affine (parallelogram, parallelepiped, prism with a
+    // translated top), else the start of Newton's method.
+    CellMapLinearisation linearisation;
+
+    // values[i] for i < n_functions at the local point x.
+    void
+    evaluate(const Point &x, double *values) const;
+  };
+
+  CellFunctions
+  constant_function();
+
+  // `nodes` are the cell's node positions in the local frame. For the dual
+  // basis of a non-simplex cell, `dual` must point to its coefficients and
+  // stay alive while the functions are used.
+  CellFunctions
+  nodal_functions(CellType                type,
+                  int                     dim,
+                  const Point            *nodes,
+                  bool                    dual_basis,
+                  const DualCoefficients *dual = nullptr);
+} // namespace fsci::transfer::internal

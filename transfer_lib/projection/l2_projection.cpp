@@ -1,0 +1,1317 @@
+#include "transfer_lib/projection/l2_projection.hpp"
+
+#include "transfer_lib/broadphase/broad_phase.hpp"
+#include "transfer_lib/geometry/clipping.hpp"
+#include "transfer_lib/mesh/cell_decomposition.hpp"
+#include "transfer_lib/projection/cell_functions.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <numeric>
+#include <omp.h>
+#include <sstream>
+
+namespace fsci::transfer
+{
+  namespace
+  {
+    using geometry::ClippedPolygon;
+    using geometry::ClippedPolyhedron;
+    using geometry::HalfSpace2;
+    using geometry::HalfSpace3;
+    using geometry::Vector2;
+    using geometry::Vector3;
+    using internal::CellFunctions;
+    using internal::max_cell_nodes;
+    using internal::Point;
+
+    // Bounding boxes grow by this fraction of their size, so that cells that
+    // only touch are candidates and the narrow phase decides.
+    constexpr double box_enlargement = 1e-8;
+
+    // A nodal target dof counts as covered when the covered part of its
+    // support differs from the support by at most this fraction (round-off
+    // of the clipping), see the class comment in the header.
+    constexpr double full_cover_tolerance = 1e-9;
+
+    // Exceptions must not leave an OpenMP region: a loop catches them, keeps
+    // the one of the smallest iteration and rethrows it after the loop.
+    class FirstException
+    {
+    public:
+      void
+      capture(std::size_t iteration)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (iteration < first)
+          {
+            first     = iteration;
+            exception = std::current_exception();
+          }
+      }
+      void
+      rethrow() const
+      {
+        if (exception)
+          std::rethrow_exception(exception);
+      }
+
+    private:
+      std::mutex         mutex;
+      std::size_t        first = std::numeric_limits<std::size_t>::max();
+      std::exception_ptr exception;
+    };
+
+    // Start of chunk `chunk` of `n_chunks` contiguous chunks of n items.
+    Index
+    chunk_begin(Index n, int chunk, int n_chunks)
+    {
+      return static_cast<Index>(static_cast<std::int64_t>(n) * chunk /
+                                n_chunks);
+    }
+
+    double
+    seconds_since(std::chrono::steady_clock::time_point start)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                           start)
+        .count();
+    }
+
+    // A mesh with a cell-wise P0 space: what the projection needs of it,
+    // computed once (its cells never move).
+    struct PolyhedralSide
+    {
+      int                     dim = 0;
+      std::string             name;
+      std::vector<Index>      half_space_offsets; // n_cells + 1
+      std::vector<HalfSpace2> half_spaces_2;
+      std::vector<HalfSpace3> half_spaces_3;
+      std::vector<double>     measures;
+      BoxSet                  boxes;
+
+      Index
+      n_cells() const
+      {
+        return static_cast<Index>(measures.size());
+      }
+    };
+
+    PolyhedralSide
+    make_polyhedral_side(const PolyhedralMesh &mesh, int threads)
+    {
+      PolyhedralSide side;
+      side.dim                = mesh.dim;
+      side.name               = mesh.name;
+      side.measures           = cell_measures(mesh, threads);
+      side.boxes              = bounding_boxes(mesh, box_enlargement, threads);
+      side.half_space_offsets = mesh.cell_offsets;
+      const Index n_cells     = mesh.n_cells();
+      if (mesh.dim == 2)
+        side.half_spaces_2.resize(mesh.cell_vertices.size());
+      else
+        side.half_spaces_3.resize(mesh.cell_faces.size());
+
+      FirstException failure;
+
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (Index cell = 0; cell < n_cells; ++cell)
+        try
+          {
+            const Index begin = mesh.cell_offsets[cell];
+            const Index n     = mesh.cell_offsets[cell + 1] - begin;
+            if (mesh.dim == 2)
+              {
+                std::vector<Vector2> loop(n);
+                for (Index k = 0; k < n; ++k)
+                  {
+                    const Index vertex = mesh.cell_vertices[begin + k];
+                    loop[k]            = {mesh.points[2 * vertex],
+                                          mesh.points[2 * vertex + 1]};
+                  }
+                geometry::half_spaces_of_polygon(loop.data(),
+                                                 n,
+                                                 &side.half_spaces_2[begin]);
+              }
+            else
+              geometry::half_spaces_of_polyhedron(mesh.points.data(),
+                                                  mesh.face_offsets.data(),
+                                                  mesh.face_vertices.data(),
+                                                  mesh.cell_faces.data() +
+                                                    begin,
+                                                  n,
+                                                  &side.half_spaces_3[begin]);
+          }
+        catch (...)
+          {
+            failure.capture(cell);
+          }
+      failure.rethrow();
+      return side;
+    }
+
+    // A mesh with a nodal space; its points may move (update_points).
+    struct FiniteElementSide
+    {
+      FiniteElementMesh   mesh;
+      std::vector<double> measures;
+      // Target side only: the dual basis coefficients of each cell that is
+      // not a simplex (empty for simplices), and the cells around each node
+      // with the node's local number in them.
+      std::vector<internal::DualCoefficients> dual;
+      std::vector<Index>                      dual_index; // -1 for simplices
+      std::vector<Index>                      node_cell_offsets;
+      std::vector<Index>                      node_cells;
+      std::vector<int>                        node_local;
+    };
+
+    Point
+    node_point(const FiniteElementMesh &mesh, Index node)
+    {
+      Point p{0.0, 0.0, 0.0};
+      for (int d = 0; d < mesh.dim; ++d)
+        p[d] = mesh.points[static_cast<std::size_t>(node) * mesh.dim + d];
+      return p;
+    }
+
+    // A finite element cell in the local frame of a pair.
+    struct LocalCell
+    {
+      CellType type;
+      int      n_nodes;
+      // The nodes, then the centre (internal::cell_centre) for the splits
+      // that use it.
+      std::array<Point, max_cell_nodes + 1> nodes;
+      internal::CellDecomposition           split;
+    };
+
+    LocalCell
+    local_cell(const FiniteElementMesh &mesh, Index cell, const Point &origin)
+    {
+      LocalCell    local;
+      const Index *global = mesh.cell_nodes.data() + mesh.cell_offsets[cell];
+      local.type          = mesh.cell_types[cell];
+      local.n_nodes       = nodes_per_cell(local.type);
+      for (int n = 0; n < local.n_nodes; ++n)
+        {
+          const Point p  = node_point(mesh, global[n]);
+          local.nodes[n] = {p[0] - origin[0],
+                            p[1] - origin[1],
+                            p[2] - origin[2]};
+        }
+      local.split = internal::decompose(local.type, global, local.nodes.data());
+      if (local.split.uses_centre)
+        local.nodes[internal::cell_centre] =
+          internal::centre_of(local.type, local.nodes.data());
+      return local;
+    }
+
+    void
+    simplex_corners(const LocalCell &cell, int s, Point *corners)
+    {
+      for (int v = 0; v < cell.split.nodes_per_simplex; ++v)
+        corners[v] = cell.nodes[cell.split.simplices[s][v]];
+    }
+
+    bool
+    is_simplex(CellType type)
+    {
+      return type == CellType::triangle || type == CellType::tetrahedron;
+    }
+
+    void
+    compute_dual_coefficients(FiniteElementSide &side, int threads)
+    {
+      const auto &mesh = side.mesh;
+      side.dual_index.assign(mesh.n_cells(), -1);
+      Index n_dual = 0;
+      for (Index cell = 0; cell < mesh.n_cells(); ++cell)
+        if (!is_simplex(mesh.cell_types[cell]))
+          side.dual_index[cell] = n_dual++;
+      side.dual.resize(n_dual);
+
+      FirstException failure;
+
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (Index cell = 0; cell < mesh.n_cells(); ++cell)
+        if (side.dual_index[cell] >= 0)
+          try
+            {
+              // Relative to the first node, as everywhere in the assembly.
+              const Index *global =
+                mesh.cell_nodes.data() + mesh.cell_offsets[cell];
+              const LocalCell local =
+                local_cell(mesh, cell, node_point(mesh, global[0]));
+              side.dual[side.dual_index[cell]] =
+                internal::dual_coefficients(local.type,
+                                            local.nodes.data(),
+                                            local.split);
+            }
+          catch (...)
+            {
+              failure.capture(cell);
+            }
+      failure.rethrow();
+    }
+
+    FiniteElementSide
+    make_finite_element_side(const FiniteElementMesh &mesh,
+                             bool                     is_target,
+                             int                      threads)
+    {
+      FiniteElementSide side;
+      side.mesh     = mesh;
+      side.measures = cell_measures(mesh, threads);
+      if (!is_target)
+        return side;
+      compute_dual_coefficients(side, threads);
+      // Node -> (cell, local number), cells in increasing order.
+      side.node_cell_offsets.assign(mesh.n_nodes() + 1, 0);
+      for (Index node : mesh.cell_nodes)
+        ++side.node_cell_offsets[node + 1];
+      std::partial_sum(side.node_cell_offsets.begin(),
+                       side.node_cell_offsets.end(),
+                       side.node_cell_offsets.begin());
+      side.node_cells.resize(mesh.cell_nodes.size());
+      side.node_local.resize(mesh.cell_nodes.size());
+      std::vector<Index> fill(side.node_cell_offsets.begin(),
+                              side.node_cell_offsets.end() - 1);
+      for (Index cell = 0; cell < mesh.n_cells(); ++cell)
+        for (Index k = mesh.cell_offsets[cell]; k < mesh.cell_offsets[cell + 1];
+             ++k)
+          {
+            const Index node            = mesh.cell_nodes[k];
+            side.node_cells[fill[node]] = cell;
+            side.node_local[fill[node]] =
+              static_cast<int>(k - mesh.cell_offsets[cell]);
+            ++fill[node];
+          }
+      return side;
+    }
+
+    // Half-spaces of a positively oriented simplex (local frame).
+    int
+    simplex_half_spaces(const Point *vertices,
+                        int          dim,
+                        HalfSpace2  *planes_2,
+                        HalfSpace3  *planes_3)
+    {
+      if (dim == 2)
+        {
+          const Vector2 loop[3] = {{vertices[0][0], vertices[0][1]},
+                                   {vertices[1][0], vertices[1][1]},
+                                   {vertices[2][0], vertices[2][1]}};
+          return geometry::half_spaces_of_polygon(loop, 3, planes_2);
+        }
+      for (int opposite = 0; opposite < 4; ++opposite)
+        {
+          const Point &a = vertices[(opposite + 1) % 4];
+          const Point &b = vertices[(opposite + 2) % 4];
+          const Point &c = vertices[(opposite + 3) % 4];
+          const Point  u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+          const Point  v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+          Vector3      normal{u[1] * v[2] - u[2] * v[1],
+                         u[2] * v[0] - u[0] * v[2],
+                         u[0] * v[1] - u[1] * v[0]};
+          double       offset =
+            normal[0] * a[0] + normal[1] * a[1] + normal[2] * a[2];
+          const Point &inside = vertices[opposite];
+          if (normal[0] * inside[0] + normal[1] * inside[1] +
+                normal[2] * inside[2] >
+              offset)
+            {
+              for (auto &n : normal)
+                n = -n;
+              offset = -offset;
+            }
+          planes_3[opposite] = {normal, offset};
+        }
+      return 4;
+    }
+
+    // Accumulates ∫_piece f_i g_j into local[i * g.n_functions + j] for the
+    // target functions f and source functions g, and returns the measure of
+    // the piece. Affine pairs use the exact moments; otherwise quadrature of
+    // the degree of the product on the piece's simplices.
+    template <typename Piece>
+    double
+    integrate_piece(const Piece         &piece,
+                    int                  dim,
+                    const CellFunctions &target_functions,
+                    const CellFunctions &source_functions,
+                    double              *local)
+    {
+      const int n_source = source_functions.n_functions;
+      const int degree   = target_functions.degree + source_functions.degree;
+      if (target_functions.affine && source_functions.affine)
+        {
+          const auto moments = piece.moments(degree);
+          if (!(moments.measure > 0.0))
+            return 0.0;
+          // first moments and the symmetric matrix of second moments
+          Point  first{0.0, 0.0, 0.0};
+          double second[3][3] = {};
+          for (int d = 0; d < dim; ++d)
+            first[d] = moments.first[d];
+          if (dim == 3)
+            {
+              second[0][0] = moments.second[0];
+              second[1][1] = moments.second[1];
+              second[2][2] = moments.second[2];
+              second[0][1] = second[1][0] = moments.second[3];
+              second[0][2] = second[2][0] = moments.second[4];
+              second[1][2] = second[2][1] = moments.second[5];
+            }
+          else
+            {
+              second[0][0] = moments.second[0];
+              second[1][1] = moments.second[1];
+              second[0][1] = second[1][0] = moments.second[2];
+            }
+          for (int i = 0; i < target_functions.n_functions; ++i)
+            {
+              const double c = target_functions.constant[i];
+              const Point &g = target_functions.gradient[i];
+              const double g_first =
+                g[0] * first[0] + g[1] * first[1] + g[2] * first[2];
+              Point g_second{0.0, 0.0, 0.0};
+              if (degree == 2)
+                for (int r = 0; r < 3; ++r)
+                  g_second[r] = g[0] * second[0][r] + g[1] * second[1][r] +
+                                g[2] * second[2][r];
+              for (int j = 0; j < n_source; ++j)
+                {
+                  const double e = source_functions.constant[j];
+                  const Point &h = source_functions.gradient[j];
+                  local[i * n_source + j] +=
+                    c * e * moments.measure +
+                    c * (h[0] * first[0] + h[1] * first[1] + h[2] * first[2]) +
+                    e * g_first +
+                    (g_second[0] * h[0] + g_second[1] * h[1] +
+                     g_second[2] * h[2]);
+                }
+            }
+          return moments.measure;
+        }
+
+      const double measure = piece.moments(0).measure;
+      if (!(measure > 0.0))
+        return 0.0;
+      const auto rule = dim == 2 ? geometry::triangle_quadrature(degree) :
+                                   geometry::tetrahedron_quadrature(degree);
+      double     target_values[max_cell_nodes];
+      double     source_values[max_cell_nodes];
+      auto add_simplex = [&](const Point *corners, double simplex_measure) {
+        for (int q = 0; q < rule.n_points; ++q)
+          {
+            const double *bary = rule.barycentric + q * (dim + 1);
+            Point         x{0.0, 0.0, 0.0};
+            for (int v = 0; v <= dim; ++v)
+              for (int d = 0; d < dim; ++d)
+                x[d] += bary[v] * corners[v][d];
+            target_functions.evaluate(x, target_values);
+            source_functions.evaluate(x, source_values);
+            const double weight = rule.weights[q] * simplex_measure;
+            for (int i = 0; i < target_functions.n_functions; ++i)
+              for (int j = 0; j < n_source; ++j)
+                local[i * n_source + j] +=
+                  weight * target_values[i] * source_values[j];
+          }
+      };
+      if constexpr (std::is_same_v<Piece, ClippedPolygon>)
+        piece.for_each_triangle(
+          [&](const Vector2 &a, const Vector2 &b, const Vector2 &c) {
+            const Point corners[3] = {{a[0], a[1], 0.0},
+                                      {b[0], b[1], 0.0},
+                                      {c[0], c[1], 0.0}};
+            add_simplex(corners, geometry::signed_area(a, b, c));
+          });
+      else
+        piece.for_each_tetrahedron([&](const Vector3 &a,
+                                       const Vector3 &b,
+                                       const Vector3 &c,
+                                       const Vector3 &d) {
+          const Point corners[4] = {a, b, c, d};
+          add_simplex(corners, geometry::signed_volume(a, b, c, d));
+        });
+      return measure;
+    }
+
+    // Clips the simplex by the planes and integrates on the result.
+    double
+    clip_and_integrate(const Point         *simplex,
+                       int                  dim,
+                       const HalfSpace2    *planes_2,
+                       const HalfSpace3    *planes_3,
+                       int                  n_planes,
+                       const CellFunctions &target_functions,
+                       const CellFunctions &source_functions,
+                       double              *local)
+    {
+      if (dim == 2)
+        {
+          ClippedPolygon piece;
+          piece.set_triangle({simplex[0][0], simplex[0][1]},
+                             {simplex[1][0], simplex[1][1]},
+                             {simplex[2][0], simplex[2][1]});
+          for (int k = 0; k < n_planes; ++k)
+            if (!piece.clip(planes_2[k]))
+              return 0.0;
+          return integrate_piece(
+            piece, 2, target_functions, source_functions, local);
+        }
+      ClippedPolyhedron piece;
+      piece.set_tetrahedron(simplex[0], simplex[1], simplex[2], simplex[3]);
+      for (int k = 0; k < n_planes; ++k)
+        if (!piece.clip(planes_3[k]))
+          return 0.0;
+      return integrate_piece(
+        piece, 3, target_functions, source_functions, local);
+    }
+
+    // At most this many faces per polyhedral cell (a tetrahedron clipped by
+    // them stays within ClippedPolyhedron's capacity).
+    constexpr int max_cell_planes = 60;
+
+    // The half-spaces of a polyhedral cell moved into the local frame with
+    // the given origin; returns their number.
+    int
+    local_planes(const PolyhedralSide &side,
+                 Index                 cell,
+                 const Point          &origin,
+                 HalfSpace2           *planes_2,
+                 HalfSpace3           *planes_3)
+    {
+      const Index begin = side.half_space_offsets[cell];
+      const int   n     = side.half_space_offsets[cell + 1] - begin;
+      if (n > max_cell_planes)
+        throw InputError(
+          side.name + ": cell " + std::to_string(cell) + " has " +
+          std::to_string(n) + " faces, more than the " +
+          std::to_string(max_cell_planes) + " the clipping supports");
+      for (int k = 0; k < n; ++k)
+        if (side.dim == 2)
+          {
+            const auto &h = side.half_spaces_2[begin + k];
+            planes_2[k]   = {h.normal,
+                             h.offset - h.normal[0] * origin[0] -
+                               h.normal[1] * origin[1]};
+          }
+        else
+          {
+            const auto &h = side.half_spaces_3[begin + k];
+            planes_3[k]   = {h.normal,
+                             h.offset - h.normal[0] * origin[0] -
+                               h.normal[1] * origin[1] - h.normal[2] * origin[2]};
+          }
+      return n;
+    }
+
+    Point
+    first_node(const FiniteElementMesh &mesh, Index cell)
+    {
+      return node_point(mesh, mesh.cell_nodes[mesh.cell_offsets[cell]]);
+    }
+  } // namespace
+
+  namespace
+  {
+    // An array whose elements are left uninitialised when it grows, and
+    // whose memory is kept when it shrinks: the narrow phase writes every
+    // element, from all threads, so the pages are first touched in parallel
+    // and an update_points reuses them.
+    template <typename T>
+    class ScratchArray
+    {
+    public:
+      void
+      resize(std::size_t n)
+      {
+        if (n > capacity)
+          {
+            storage.reset(new T[n]);
+            capacity = n;
+          }
+        count = n;
+      }
+      std::size_t
+      size() const
+      {
+        return count;
+      }
+      T &
+      operator[](std::size_t i)
+      {
+        return storage[i];
+      }
+      const T &
+      operator[](std::size_t i) const
+      {
+        return storage[i];
+      }
+      const T *
+      begin() const
+      {
+        return storage.get();
+      }
+      const T *
+      end() const
+      {
+        return storage.get() + count;
+      }
+
+    private:
+      std::unique_ptr<T[]> storage;
+      std::size_t          capacity = 0;
+      std::size_t          count    = 0;
+    };
+  } // namespace
+
+  struct L2Projection::Implementation
+  {
+    Space             source_space;
+    Space             target_space;
+    ProjectionOptions options;
+    int               dim = 0;
+
+    // Exactly one of the two kinds on each side is used.
+    FiniteElementSide source_nodal;
+    FiniteElementSide target_nodal;
+    PolyhedralSide    source_cellwise;
+    PolyhedralSide    target_cellwise;
+
+    SparseMatrix             coupling;
+    SparseMatrix             transfer;
+    std::vector<double>      diagonal;
+    std::vector<double>      covered_target_measure; // per target cell
+    double                   overlap        = 0.0;
+    double                   source_measure = 0.0;
+    Index                    uncovered_dofs = 0;
+    std::vector<std::string> warnings;
+    AssemblyStatistics       statistics;
+
+    // Scratch of the assembly, kept between update_points calls: the offset
+    // of each candidate pair's block of values, the blocks, and the measure
+    // of each pair's overlap.
+    std::vector<std::int64_t> block_offsets;
+    ScratchArray<double>      blocks;
+    ScratchArray<double>      pair_measures;
+
+    const std::string &
+    source_name() const
+    {
+      return source_space == Space::nodal ? source_nodal.mesh.name :
+                                            source_cellwise.name;
+    }
+    const std::string &
+    target_name() const
+    {
+      return target_space == Space::nodal ? target_nodal.mesh.name :
+                                            target_cellwise.name;
+    }
+    Index
+    n_target_cells() const
+    {
+      return target_space == Space::nodal ? target_nodal.mesh.n_cells() :
+                                            target_cellwise.n_cells();
+    }
+    Index
+    n_target_dofs() const
+    {
+      return target_space == Space::nodal ? target_nodal.mesh.n_nodes() :
+                                            target_cellwise.n_cells();
+    }
+    Index
+    n_source_dofs() const
+    {
+      return source_space == Space::nodal ? source_nodal.mesh.n_nodes() :
+                                            source_cellwise.n_cells();
+    }
+    int
+    n_target_functions(Index cell) const
+    {
+      return target_space == Space::nodal ?
+               nodes_per_cell(target_nodal.mesh.cell_types[cell]) :
+               1;
+    }
+    int
+    n_source_functions(Index cell) const
+    {
+      return source_space == Space::nodal ?
+               nodes_per_cell(source_nodal.mesh.cell_types[cell]) :
+               1;
+    }
+    Index
+    source_dof(Index cell, int local) const
+    {
+      return source_space == Space::nodal ?
+               source_nodal.mesh
+                 .cell_nodes[source_nodal.mesh.cell_offsets[cell] + local] :
+               cell;
+    }
+
+    // Integrates one candidate pair into local (n_target x n_source values,
+    // zeroed here) and returns the measure of the overlap.
+    double
+    integrate_pair(Index target, Index source, double *local) const;
+
+    // The whole assembly; with `reuse`, keeps the matrices' storage when the
+    // sparsity pattern comes out the same.
+    void
+    assemble(bool reuse);
+  };
+
+  double
+  L2Projection::Implementation::integrate_pair(Index   target,
+                                               Index   source,
+                                               double *local) const
+  {
+    std::fill(local,
+              local + n_target_functions(target) * n_source_functions(source),
+              0.0);
+    double measure = 0.0;
+    if (target_space == Space::cellwise || source_space == Space::cellwise)
+      {
+        // A solid cell clipped by a fluid cell, whose planes are moved into
+        // the frame of the solid cell.
+        HalfSpace2 cell_planes_2[max_cell_planes];
+        HalfSpace3 cell_planes_3[max_cell_planes];
+        const bool solid_is_source = target_space == Space::cellwise;
+        const FiniteElementMesh &solid =
+          solid_is_source ? source_nodal.mesh : target_nodal.mesh;
+        const Index     solid_cell = solid_is_source ? source : target;
+        const Point     origin     = first_node(solid, solid_cell);
+        const LocalCell cell       = local_cell(solid, solid_cell, origin);
+        const int       n_planes =
+          local_planes(solid_is_source ? target_cellwise : source_cellwise,
+                       solid_is_source ? target : source,
+                       origin,
+                       cell_planes_2,
+                       cell_planes_3);
+        CellFunctions constant = internal::constant_function();
+        CellFunctions nodal;
+        if (solid_is_source)
+          nodal =
+            internal::nodal_functions(cell.type, dim, cell.nodes.data(), false);
+        else
+          {
+            const Index dual_index = target_nodal.dual_index[target];
+            nodal                  = internal::nodal_functions(cell.type,
+                                              dim,
+                                              cell.nodes.data(),
+                                              true,
+                                              dual_index >= 0 ?
+                                                                 &target_nodal.dual[dual_index] :
+                                                                 nullptr);
+          }
+        const CellFunctions &target_functions =
+          solid_is_source ? constant : nodal;
+        const CellFunctions &source_functions =
+          solid_is_source ? nodal : constant;
+        for (int s = 0; s < cell.split.n_simplices; ++s)
+          {
+            Point corners[4];
+            simplex_corners(cell, s, corners);
+            measure += clip_and_integrate(corners,
+                                          dim,
+                                          cell_planes_2,
+                                          cell_planes_3,
+                                          n_planes,
+                                          target_functions,
+                                          source_functions,
+                                          local);
+          }
+        return measure;
+      }
+
+    // Nodal to nodal: every source sub-simplex clipped by every target
+    // sub-simplex.
+    const FiniteElementMesh &source_mesh = source_nodal.mesh;
+    const FiniteElementMesh &target_mesh = target_nodal.mesh;
+    const Index              dual_index  = target_nodal.dual_index[target];
+    const internal::DualCoefficients *dual =
+      dual_index >= 0 ? &target_nodal.dual[dual_index] : nullptr;
+    const Point         origin = first_node(source_mesh, source);
+    HalfSpace2          planes_2[3];
+    HalfSpace3          planes_3[4];
+    const LocalCell     source_cell = local_cell(source_mesh, source, origin);
+    const LocalCell     target_cell = local_cell(target_mesh, target, origin);
+    const CellFunctions target_functions = internal::nodal_functions(
+      target_cell.type, dim, target_cell.nodes.data(), true, dual);
+    const CellFunctions source_functions = internal::nodal_functions(
+      source_cell.type, dim, source_cell.nodes.data(), false);
+    for (int t = 0; t < target_cell.split.n_simplices; ++t)
+      {
+        Point target_corners[4];
+        simplex_corners(target_cell, t, target_corners);
+        const int n_planes =
+          simplex_half_spaces(target_corners, dim, planes_2, planes_3);
+        for (int s = 0; s < source_cell.split.n_simplices; ++s)
+          {
+            Point source_corners[4];
+            simplex_corners(source_cell, s, source_corners);
+            measure += clip_and_integrate(source_corners,
+                                          dim,
+                                          planes_2,
+                                          planes_3,
+                                          n_planes,
+                                          target_functions,
+                                          source_functions,
+                                          local);
+          }
+      }
+    return measure;
+  }
+
+  void
+  L2Projection::Implementation::assemble(bool reuse)
+  {
+    const auto start   = std::chrono::steady_clock::now();
+    const int  threads = std::max(1, options.threads);
+    statistics         = AssemblyStatistics{};
+    statistics.threads = threads;
+    warnings.clear();
+
+    // Broad phase on the cells.
+    const auto   broad_start = std::chrono::steady_clock::now();
+    const BoxSet moving_boxes =
+      bounding_boxes(source_space == Space::nodal ? source_nodal.mesh :
+                                                    target_nodal.mesh,
+                     box_enlargement,
+                     threads);
+    const BoxSet target_boxes_of_nodal =
+      source_space == Space::nodal && target_space == Space::nodal ?
+        bounding_boxes(target_nodal.mesh, box_enlargement, threads) :
+        BoxSet{};
+    const BoxSet &source_boxes =
+      source_space == Space::nodal ? moving_boxes : source_cellwise.boxes;
+    const BoxSet &target_boxes =
+      target_space == Space::cellwise ? target_cellwise.boxes :
+      source_space == Space::nodal    ? target_boxes_of_nodal :
+                                        moving_boxes;
+    const std::vector<CandidatePair> candidates =
+      overlapping_boxes(target_boxes, source_boxes, threads);
+    statistics.candidates = static_cast<std::int64_t>(candidates.size());
+    statistics.broad_phase_seconds = seconds_since(broad_start);
+
+    // Narrow phase: every candidate pair writes its block of values at its
+    // own offset, so the threads share nothing and the result does not
+    // depend on which thread did which pair.
+    const auto        intersection_start = std::chrono::steady_clock::now();
+    const std::size_t n_pairs            = candidates.size();
+    block_offsets.assign(n_pairs + 1, 0);
+    for (std::size_t p = 0; p < n_pairs; ++p)
+      block_offsets[p + 1] =
+        block_offsets[p] + n_target_functions(candidates[p].target) *
+                             n_source_functions(candidates[p].source);
+    blocks.resize(block_offsets.back());
+    pair_measures.resize(n_pairs);
+
+    FirstException failure;
+
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+    for (std::size_t p = 0; p < n_pairs; ++p)
+      try
+        {
+          pair_measures[p] = integrate_pair(candidates[p].target,
+                                            candidates[p].source,
+                                            &blocks[block_offsets[p]]);
+        }
+      catch (...)
+        {
+          failure.capture(p);
+        }
+    failure.rethrow();
+    statistics.intersection_seconds = seconds_since(intersection_start);
+
+    // Pairs of each target cell (the candidates are sorted by target).
+    const Index        n_cells = n_target_cells();
+    std::vector<Index> cell_pairs(n_cells + 1, 0);
+    for (const auto &pair : candidates)
+      ++cell_pairs[pair.target + 1];
+    std::partial_sum(cell_pairs.begin(), cell_pairs.end(), cell_pairs.begin());
+    covered_target_measure.assign(n_cells, 0.0);
+    for (Index cell = 0; cell < n_cells; ++cell)
+      for (Index p = cell_pairs[cell]; p < cell_pairs[cell + 1]; ++p)
+        covered_target_measure[cell] += pair_measures[p];
+    overlap          = std::accumulate(covered_target_measure.begin(),
+                              covered_target_measure.end(),
+                              0.0);
+    statistics.pairs = std::count_if(pair_measures.begin(),
+                                     pair_measures.end(),
+                                     [](double m) { return m > 0.0; });
+
+    // Rows: each of `threads` parts merges a contiguous range of target dofs. A
+    // row gathers the blocks of the pairs of the cells around its dof (in cell,
+    // then pair order), sorts them by column (stable) and sums duplicates,
+    // which fixes the order of every floating-point sum.
+    const Index n_rows = n_target_dofs();
+    struct RowChunk
+    {
+      std::vector<Index>  columns;
+      std::vector<double> values;
+    };
+    std::vector<RowChunk>     chunks(threads); // one per thread
+    std::vector<std::int64_t> row_sizes(n_rows + 1, 0);
+    std::vector<double>       new_diagonal(n_rows, 0.0);
+    std::vector<double>       support_measure(n_rows, 0.0);
+    std::vector<double>       covered_support(n_rows, 0.0);
+
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+    for (int part = 0; part < threads; ++part)
+      {
+        const Index begin = chunk_begin(n_rows, part, threads);
+        const Index end   = chunk_begin(n_rows, part + 1, threads);
+        std::vector<std::pair<Index, double>> gathered;
+        RowChunk                             &chunk = chunks[part];
+        for (Index row = begin; row < end; ++row)
+          {
+            gathered.clear();
+            auto gather_cell = [&](Index cell, int local_row) {
+              support_measure[row] += target_space == Space::nodal ?
+                                        target_nodal.measures[cell] :
+                                        target_cellwise.measures[cell];
+              covered_support[row] += covered_target_measure[cell];
+              for (Index p = cell_pairs[cell]; p < cell_pairs[cell + 1]; ++p)
+                {
+                  if (!(pair_measures[p] > 0.0))
+                    continue;
+                  const Index   source   = candidates[p].source;
+                  const int     n_source = n_source_functions(source);
+                  const double *block =
+                    &blocks[block_offsets[p] + local_row * n_source];
+                  for (int j = 0; j < n_source; ++j)
+                    gathered.emplace_back(source_dof(source, j), block[j]);
+                }
+            };
+            if (target_space == Space::nodal)
+              for (Index k = target_nodal.node_cell_offsets[row];
+                   k < target_nodal.node_cell_offsets[row + 1];
+                   ++k)
+                gather_cell(target_nodal.node_cells[k],
+                            target_nodal.node_local[k]);
+            else
+              gather_cell(row, 0);
+            std::stable_sort(gathered.begin(),
+                             gathered.end(),
+                             [](const auto &a, const auto &b) {
+                               return a.first < b.first;
+                             });
+            std::int64_t count = 0;
+            for (std::size_t k = 0; k < gathered.size(); ++k)
+              {
+                if (k > 0 && gathered[k].first == gathered[k - 1].first)
+                  chunk.values.back() += gathered[k].second;
+                else
+                  {
+                    chunk.columns.push_back(gathered[k].first);
+                    chunk.values.push_back(gathered[k].second);
+                    ++count;
+                  }
+              }
+            row_sizes[row + 1] = count;
+            double sum         = 0.0;
+            for (std::int64_t k =
+                   static_cast<std::int64_t>(chunk.values.size()) - count;
+                 k < static_cast<std::int64_t>(chunk.values.size());
+                 ++k)
+              sum += chunk.values[k];
+            new_diagonal[row] = sum;
+          }
+      }
+    std::partial_sum(row_sizes.begin(), row_sizes.end(), row_sizes.begin());
+
+    // Covered dofs: see the header for the rule.
+    std::vector<char> covered(n_rows, 0);
+    uncovered_dofs = 0;
+    for (Index row = 0; row < n_rows; ++row)
+      {
+        bool is_covered =
+          new_diagonal[row] > options.coverage_threshold * support_measure[row];
+        if (target_space == Space::nodal)
+          is_covered =
+            is_covered && covered_support[row] >=
+                            (1.0 - full_cover_tolerance) * support_measure[row];
+        covered[row] = is_covered;
+        uncovered_dofs += !is_covered;
+      }
+    std::vector<std::int64_t> transfer_offsets(n_rows + 1, 0);
+    for (Index row = 0; row < n_rows; ++row)
+      transfer_offsets[row + 1] =
+        transfer_offsets[row] +
+        (covered[row] ? row_sizes[row + 1] - row_sizes[row] : 0);
+
+    // The same pattern as before: overwrite the values in place.
+    const bool same_pattern =
+      reuse && coupling.row_offsets == row_sizes &&
+      transfer.row_offsets == transfer_offsets && [&] {
+        for (int part = 0; part < threads; ++part)
+          {
+            const Index begin = chunk_begin(n_rows, part, threads);
+            if (!std::equal(chunks[part].columns.begin(),
+                            chunks[part].columns.end(),
+                            coupling.columns.begin() + row_sizes[begin]))
+              return false;
+          }
+        return true;
+      }();
+    if (!same_pattern)
+      {
+        coupling             = SparseMatrix{};
+        coupling.row_offsets = row_sizes;
+        coupling.columns.resize(row_sizes.back());
+        coupling.values.resize(row_sizes.back());
+        transfer             = SparseMatrix{};
+        transfer.row_offsets = transfer_offsets;
+        transfer.columns.resize(transfer_offsets.back());
+        transfer.values.resize(transfer_offsets.back());
+      }
+    coupling.n_rows = transfer.n_rows = n_rows;
+    coupling.n_cols = transfer.n_cols = n_source_dofs();
+
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+    for (int part = 0; part < threads; ++part)
+      {
+        const Index     begin = chunk_begin(n_rows, part, threads);
+        const Index     end   = chunk_begin(n_rows, part + 1, threads);
+        const RowChunk &chunk = chunks[part];
+        std::copy(chunk.columns.begin(),
+                  chunk.columns.end(),
+                  coupling.columns.begin() + row_sizes[begin]);
+        std::copy(chunk.values.begin(),
+                  chunk.values.end(),
+                  coupling.values.begin() + row_sizes[begin]);
+        std::int64_t in_chunk = 0;
+        for (Index row = begin; row < end; ++row)
+          {
+            const std::int64_t size = row_sizes[row + 1] - row_sizes[row];
+            if (covered[row])
+              {
+                const double inverse = 1.0 / new_diagonal[row];
+                for (std::int64_t k = 0; k < size; ++k)
+                  {
+                    transfer.columns[transfer_offsets[row] + k] =
+                      chunk.columns[in_chunk + k];
+                    transfer.values[transfer_offsets[row] + k] =
+                      chunk.values[in_chunk + k] * inverse;
+                  }
+              }
+            in_chunk += size;
+          }
+      }
+    diagonal.swap(new_diagonal);
+    statistics.sparsity_reused = same_pattern;
+
+    // Warnings.
+    const int   unit_dim = dim;
+    const char *unit     = unit_dim == 2 ? " m^2" : " m^3";
+    if (!(overlap > 0.0))
+      warnings.push_back("no overlap between " + source_name() + " and " +
+                         target_name() + ": the projection is empty");
+    else if (source_measure - overlap > 1e-12 * source_measure)
+      {
+        std::ostringstream message;
+        message << (source_measure - overlap) << unit << " ("
+                << 100.0 * (source_measure - overlap) / source_measure
+                << " %) of " << source_name() << " lies outside "
+                << target_name();
+        warnings.push_back(message.str());
+      }
+    if (target_space == Space::nodal && uncovered_dofs > 0 && overlap > 0.0)
+      warnings.push_back(std::to_string(uncovered_dofs) + " of " +
+                         std::to_string(n_rows) + " nodes of " + target_name() +
+                         " are not fully covered by " + source_name() +
+                         ": their rows of T are empty");
+    statistics.total_seconds = seconds_since(start);
+  }
+
+  namespace
+  {
+    void
+    check_dimensions(int                source_dim,
+                     const std::string &source,
+                     int                target_dim,
+                     const std::string &target)
+    {
+      if (source_dim != target_dim)
+        throw InputError(source + " is " + std::to_string(source_dim) +
+                         "D but " + target + " is " +
+                         std::to_string(target_dim) + "D");
+    }
+  } // namespace
+
+  L2Projection
+  L2Projection::nodal_to_cellwise(const FiniteElementMesh &source,
+                                  const PolyhedralMesh    &target,
+                                  const ProjectionOptions &options)
+  {
+    const int threads = std::max(1, options.threads);
+    validate(source, threads);
+    validate(target, threads);
+    check_dimensions(source.dim, source.name, target.dim, target.name);
+    auto implementation          = std::make_unique<Implementation>();
+    implementation->source_space = Space::nodal;
+    implementation->target_space = Space::cellwise;
+    implementation->options      = options;
+    implementation->dim          = source.dim;
+    implementation->source_nodal =
+      make_finite_element_side(source, false, threads);
+    implementation->target_cellwise = make_polyhedral_side(target, threads);
+    implementation->source_measure =
+      std::accumulate(implementation->source_nodal.measures.begin(),
+                      implementation->source_nodal.measures.end(),
+                      0.0);
+    implementation->assemble(false);
+    return L2Projection(std::move(implementation));
+  }
+
+  L2Projection
+  L2Projection::cellwise_to_nodal(const PolyhedralMesh    &source,
+                                  const FiniteElementMesh &target,
+                                  const ProjectionOptions &options)
+  {
+    const int threads = std::max(1, options.threads);
+    validate(source, threads);
+    validate(target, threads);
+    check_dimensions(source.dim, source.name, target.dim, target.name);
+    auto implementation             = std::make_unique<Implementation>();
+    implementation->source_space    = Space::cellwise;
+    implementation->target_space    = Space::nodal;
+    implementation->options         = options;
+    implementation->dim             = source.dim;
+    implementation->source_cellwise = make_polyhedral_side(source, threads);
+    implementation->target_nodal =
+      make_finite_element_side(target, true, threads);
+    implementation->source_measure =
+      std::accumulate(implementation->source_cellwise.measures.begin(),
+                      implementation->source_cellwise.measures.end(),
+                      0.0);
+    implementation->assemble(false);
+    return L2Projection(std::move(implementation));
+  }
+
+  L2Projection
+  L2Projection::nodal_to_nodal(const FiniteElementMesh &source,
+                               const FiniteElementMesh &target,
+                               const ProjectionOptions &options)
+  {
+    const int threads = std::max(1, options.threads);
+    validate(source, threads);
+    validate(target, threads);
+    check_dimensions(source.dim, source.name, target.dim, target.name);
+    auto implementation          = std::make_unique<Implementation>();
+    implementation->source_space = Space::nodal;
+    implementation->target_space = Space::nodal;
+    implementation->options      = options;
+    implementation->dim          = source.dim;
+    implementation->source_nodal =
+      make_finite_element_side(source, false, threads);
+    implementation->target_nodal =
+      make_finite_element_side(target, true, threads);
+    implementation->source_measure =
+      std::accumulate(implementation->source_nodal.measures.begin(),
+                      implementation->source_nodal.measures.end(),
+                      0.0);
+    implementation->assemble(false);
+    return L2Projection(std::move(implementation));
+  }
+
+  L2Projection::L2Projection(std::unique_ptr<Implementation> implementation)
+      : implementation(std::move(implementation))
+  {
+  }
+
+  L2Projection::L2Projection(L2Projection &&) noexcept = default;
+  L2Projection &
+  L2Projection::operator=(L2Projection &&) noexcept = default;
+  L2Projection::~L2Projection()                     = default;
+
+  bool
+  L2Projection::update_points(const std::vector<double> &finite_element_points)
+  {
+    Implementation &self = *implementation;
+    // The moving mesh: the nodal source (the solid), or the nodal target of
+    // cellwise_to_nodal.
+    const bool         source_moves = self.source_space == Space::nodal;
+    FiniteElementSide &side =
+      source_moves ? self.source_nodal : self.target_nodal;
+    if (finite_element_points.size() != side.mesh.points.size())
+      throw InputError(side.mesh.name + ": update_points got " +
+                       std::to_string(finite_element_points.size()) +
+                       " coordinates for " +
+                       std::to_string(side.mesh.points.size()));
+    const int threads = std::max(1, self.options.threads);
+    // Validate in place; the old points come back if the new ones are bad.
+    std::vector<double> previous = finite_element_points;
+    side.mesh.points.swap(previous);
+    try
+      {
+        validate(side.mesh, threads);
+      }
+    catch (const InputError &)
+      {
+        side.mesh.points.swap(previous);
+        throw;
+      }
+    side.measures = cell_measures(side.mesh, threads);
+    if (source_moves)
+      self.source_measure =
+        std::accumulate(side.measures.begin(), side.measures.end(), 0.0);
+    else
+      compute_dual_coefficients(side, threads);
+    self.assemble(true);
+    return self.statistics.sparsity_reused;
+  }
+
+  void
+  L2Projection::apply(const double *source,
+                      double       *target,
+                      int           components) const
+  {
+    implementation->transfer.multiply(source, target, components);
+  }
+
+  std::vector<double>
+  L2Projection::apply(const std::vector<double> &source, int components) const
+  {
+    const auto &matrix = implementation->transfer;
+    if (source.size() != static_cast<std::size_t>(matrix.n_cols) * components)
+      throw InputError(
+        "L2Projection::apply: the source field has " +
+        std::to_string(source.size()) + " values, expected " +
+        std::to_string(static_cast<std::size_t>(matrix.n_cols) * components));
+    std::vector<double> target(static_cast<std::size_t>(matrix.n_rows) *
+                               components);
+    matrix.multiply(source.data(), target.data(), components);
+    return target;
+  }
+
+  void
+  L2Projection::apply_transpose(const double *target_side,
+                                double       *source_side,
+                                int           components) const
+  {
+    implementation->transfer.multiply_transpose(target_side,
+                                                source_side,
+                                                components);
+  }
+
+  std::vector<double>
+  L2Projection::apply_transpose(const std::vector<double> &target_side,
+                                int                        components) const
+  {
+    const auto &matrix = implementation->transfer;
+    if (target_side.size() !=
+        static_cast<std::size_t>(matrix.n_rows) * components)
+      throw InputError(
+        "L2Projection::apply_transpose: the target field has " +
+        std::to_string(target_side.size()) + " values, expected " +
+        std::to_string(static_cast<std::size_t>(matrix.n_rows) * components));
+    std::vector<double> source_side(static_cast<std::size_t>(matrix.n_cols) *
+                                    components);
+    matrix.multiply_transpose(target_side.data(),
+                              source_side.data(),
+                              components);
+    return source_side;
+  }
+
+  std::vector<double>
+  L2Projection::integrate_density(const std::vector<double> &target_density,
+                                  int                        components) const
+  {
+    const auto &matrix = implementation->coupling;
+    if (target_density.size() !=
+        static_cast<std::size_t>(matrix.n_rows) * components)
+      throw InputError(
+        "L2Projection::integrate_density: the density has " +
+        std::to_string(target_density.size()) + " values, expected " +
+        std::to_string(static_cast<std::size_t>(matrix.n_rows) * components));
+    std::vector<double> source_side(static_cast<std::size_t>(matrix.n_cols) *
+                                    components);
+    matrix.multiply_transpose(target_density.data(),
+                              source_side.data(),
+                              components);
+    return source_side;
+  }
+
+  const SparseMatrix &
+  L2Projection::coupling_matrix() const
+  {
+    return implementation->coupling;
+  }
+
+  const SparseMatrix &
+  L2Projection::transfer_matrix() const
+  {
+    return implementation->transfer;
+  }
+
+  const std::vector<double> &
+  L2Projection::diagonal() const
+  {
+    return implementation->diagonal;
+  }
+
+  std::vector<double>
+  L2Projection::covered_fraction() const
+  {
+    const Implementation &self = *implementation;
+    if (self.target_space != Space::cellwise)
+      return {};
+    std::vector<double> fraction(self.target_cellwise.n_cells());
+    for (Index cell = 0; cell < self.target_cellwise.n_cells(); ++cell)
+      // Clamped against round-off: D_c is a sum of clipped measures.
+      fraction[cell] =
+        std::clamp(self.diagonal[cell] / self.target_cellwise.measures[cell],
+                   0.0,
+                   1.0);
+    return fraction;
+  }
+
+  double
+  L2Projection::overlap_measure() const
+  {
+    return implementation->overlap;
+  }
+
+  double
+  L2Projection::uncovered_source_measure() const
+  {
+    return std::max(0.0,
+                    implementation->source_measure - implementation->overlap);
+  }
+
+  Index
+  L2Projection::uncovered_target_dofs() const
+  {
+    return implementation->uncovered_dofs;
+  }
+
+  const std::vector<std::string> &
+  L2Projection::warnings() const
+  {
+    return implementation->warnings;
+  }
+
+  const AssemblyStatistics &
+  L2Projection::statistics() const
+  {
+    return implementation->statistics;
+  }
+
+  Space
+  L2Projection::source_space() const
+  {
+    return implementation->source_space;
+  }
+
+  Space
+  L2Projection::target_space() const
+  {
+    return implementation->target_space;
+  }
+} // namespace fsci::transfer
