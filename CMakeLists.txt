@@ -21,3 +21,6 @@ if(FSCI_BUILD_TESTS)
 endif()
 
 add_subdirectory(transfer_lib)
+if(EXISTS ${PROJECT_SOURCE_DIR}/solid_dealii/CMakeLists.txt)
+  add_subdirectory(solid_dealii)
+endif()

@@ -4,6 +4,7 @@
 #   snakemake --profile profiles/slurm        # the same on a Slurm cluster
 # The configuration and every study file are checked against workflow/schemas/ before any rule
 # runs; an error names the file and the key.
+import os
 import sys
 
 from snakemake.exceptions import WorkflowError
@@ -33,6 +34,11 @@ try:
                 f"(available: {', '.join(STUDIES)})")
 except study_files.SchemaError as error:
     raise WorkflowError(f"invalid configuration:\n{error}") from None
+
+# Tool paths may name the build directory as ${FSCI_BUILD_DIR}: `make` exports it, so
+# `make run BUILD_DIR=...` runs the tools it just built; without make it is `build`.
+os.environ.setdefault("FSCI_BUILD_DIR", "build")
+config["tools"] = {name: os.path.expandvars(path) for name, path in config["tools"].items()}
 
 
 # Cheap rules that only read JSON files run where snakemake runs, not as cluster jobs.

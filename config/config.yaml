@@ -9,8 +9,9 @@
 studies: [transfer_convergence]
 
 tools:
-  # Relative paths are taken from the working directory (the repository root).
-  fsci_transfer: build/transfer_lib/cli/fsci-transfer
+  # Relative paths are taken from the working directory (the repository root);
+  # ${FSCI_BUILD_DIR} is the build directory (`build` unless make says otherwise).
+  fsci_transfer: ${FSCI_BUILD_DIR}/transfer_lib/cli/fsci-transfer
   blockmesh: /usr/bin/blockMesh
   openfoam_project_dir: /usr/share/openfoam
 

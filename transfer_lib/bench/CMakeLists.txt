@@ -12,6 +12,12 @@ add_library(fsci_transfer_bench_meshes STATIC benchmark_meshes.cpp)
 target_link_libraries(fsci_transfer_bench_meshes PUBLIC fsci::transfer)
 target_compile_options(fsci_transfer_bench_meshes PRIVATE -Wall -Wextra)
 
+fsci_transfer_test(fsci-bench-test
+  tests/benchmark_meshes_test.cpp tests/bench_support_test.cpp)
+if(TARGET fsci-bench-test)
+  target_link_libraries(fsci-bench-test PRIVATE fsci_transfer_bench_meshes)
+endif()
+
 add_executable(fsci-transfer-bench transfer_bench.cpp)
 target_link_libraries(fsci-transfer-bench PRIVATE fsci_transfer_bench_meshes
                                                   fsci::transfer)

@@ -56,14 +56,6 @@ namespace fsci::transfer::bench
     {
       return add(key, static_cast<std::int64_t>(value));
     }
-    JsonLine &
-    add(const std::string &key, const bool value)
-    {
-      begin_key(key);
-      text << (value ? "true" : "false");
-      return *this;
-    }
-
     std::string
     str() const
     {

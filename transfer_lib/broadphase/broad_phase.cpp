@@ -4,9 +4,9 @@
 #include <CGAL/box_intersection_d.h>
 #include <algorithm>
 #include <array>
+#include <exception>
 #include <limits>
 #include <numeric>
-#include <omp.h>
 
 namespace fsci::transfer
 {
@@ -86,71 +86,84 @@ namespace fsci::transfer
       const int                               n_chunks = std::max(1, threads);
       std::vector<std::vector<CandidatePair>> found(n_chunks);
 
+      // An exception must not leave the parallel region (bad_alloc on a huge
+      // search): the first chunk's is rethrown after the loop.
+      std::vector<std::exception_ptr> failures(n_chunks);
+
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
       for (int chunk = 0; chunk < n_chunks; ++chunk)
-        {
-          const Index begin = static_cast<Index>(
-            static_cast<std::int64_t>(targets.size()) * chunk / n_chunks);
-          const Index end = static_cast<Index>(
-            static_cast<std::int64_t>(targets.size()) * (chunk + 1) / n_chunks);
-          if (begin == end)
-            continue;
-          std::array<double, dim> hull_lower, hull_upper;
-          hull_lower.fill(std::numeric_limits<double>::max());
-          hull_upper.fill(-std::numeric_limits<double>::max());
-          std::vector<CgalBox<dim>> target_boxes;
-          target_boxes.reserve(end - begin);
-          for (Index t = begin; t < end; ++t)
-            {
-              target_boxes.push_back(
-                make_box<dim>(targets, &target_numbers[t]));
-              for (int d = 0; d < dim; ++d)
-                {
-                  hull_lower[d] =
-                    std::min(hull_lower[d], targets.lower[t * dim + d]);
-                  hull_upper[d] =
-                    std::max(hull_upper[d], targets.upper[t * dim + d]);
-                }
-            }
-          std::vector<CgalBox<dim>> source_boxes;
-          for (Index s = 0; s < sources.size(); ++s)
-            {
-              bool meets_hull = true;
-              for (int d = 0; d < dim; ++d)
-                meets_hull = meets_hull &&
-                             sources.lower[s * dim + d] <= hull_upper[d] &&
-                             sources.upper[s * dim + d] >= hull_lower[d];
-              if (meets_hull)
-                source_boxes.push_back(
-                  make_box<dim>(sources, &source_numbers[s]));
-            }
-          std::vector<CandidatePair> unordered;
-          CGAL::box_intersection_d(
-            target_boxes.begin(),
-            target_boxes.end(),
-            source_boxes.begin(),
-            source_boxes.end(),
-            [&](const CgalBox<dim> &target, const CgalBox<dim> &source) {
-              unordered.push_back({*target.handle(), *source.handle()});
-            });
-          // Counting sort by target (the chunk's targets are a contiguous
-          // range), then the few sources of each target in order.
-          std::vector<std::size_t> first(end - begin + 1, 0);
-          for (const auto &pair : unordered)
-            ++first[pair.target - begin + 1];
-          std::partial_sum(first.begin(), first.end(), first.begin());
-          auto &pairs = found[chunk];
-          pairs.resize(unordered.size());
-          std::vector<std::size_t> next(first.begin(), first.end() - 1);
-          for (const auto &pair : unordered)
-            pairs[next[pair.target - begin]++] = pair;
-          for (Index t = begin; t < end; ++t)
-            std::sort(pairs.begin() + first[t - begin],
-                      pairs.begin() + first[t - begin + 1],
-                      [](const CandidatePair &a, const CandidatePair &b) {
-                        return a.source < b.source;
-                      });
-        }
+        try
+          {
+            const Index begin = static_cast<Index>(
+              static_cast<std::int64_t>(targets.size()) * chunk / n_chunks);
+            const Index end =
+              static_cast<Index>(static_cast<std::int64_t>(targets.size()) *
+                                 (chunk + 1) / n_chunks);
+            if (begin == end)
+              continue;
+            std::array<double, dim> hull_lower, hull_upper;
+            hull_lower.fill(std::numeric_limits<double>::max());
+            hull_upper.fill(-std::numeric_limits<double>::max());
+            std::vector<CgalBox<dim>> target_boxes;
+            target_boxes.reserve(end - begin);
+            for (Index t = begin; t < end; ++t)
+              {
+                target_boxes.push_back(
+                  make_box<dim>(targets, &target_numbers[t]));
+                for (int d = 0; d < dim; ++d)
+                  {
+                    hull_lower[d] =
+                      std::min(hull_lower[d], targets.lower[t * dim + d]);
+                    hull_upper[d] =
+                      std::max(hull_upper[d], targets.upper[t * dim + d]);
+                  }
+              }
+            std::vector<CgalBox<dim>> source_boxes;
+            for (Index s = 0; s < sources.size(); ++s)
+              {
+                bool meets_hull = true;
+                for (int d = 0; d < dim; ++d)
+                  meets_hull = meets_hull &&
+                               sources.lower[s * dim + d] <= hull_upper[d] &&
+                               sources.upper[s * dim + d] >= hull_lower[d];
+                if (meets_hull)
+                  source_boxes.push_back(
+                    make_box<dim>(sources, &source_numbers[s]));
+              }
+            std::vector<CandidatePair> unordered;
+            CGAL::box_intersection_d(
+              target_boxes.begin(),
+              target_boxes.end(),
+              source_boxes.begin(),
+              source_boxes.end(),
+              [&](const CgalBox<dim> &target, const CgalBox<dim> &source) {
+                unordered.push_back({*target.handle(), *source.handle()});
+              });
+            // Counting sort by target (the chunk's targets are a contiguous
+            // range), then the few sources of each target in order.
+            std::vector<std::size_t> first(end - begin + 1, 0);
+            for (const auto &pair : unordered)
+              ++first[pair.target - begin + 1];
+            std::partial_sum(first.begin(), first.end(), first.begin());
+            auto &pairs = found[chunk];
+            pairs.resize(unordered.size());
+            std::vector<std::size_t> next(first.begin(), first.end() - 1);
+            for (const auto &pair : unordered)
+              pairs[next[pair.target - begin]++] = pair;
+            for (Index t = begin; t < end; ++t)
+              std::sort(pairs.begin() + first[t - begin],
+                        pairs.begin() + first[t - begin + 1],
+                        [](const CandidatePair &a, const CandidatePair &b) {
+                          return a.source < b.source;
+                        });
+          }
+        catch (...)
+          {
+            failures[chunk] = std::current_exception();
+          }
+      for (const auto &failure : failures)
+        if (failure)
+          std::rethrow_exception(failure);
       std::vector<std::size_t> offsets(n_chunks + 1, 0);
       for (int chunk = 0; chunk < n_chunks; ++chunk)
         offsets[chunk + 1] = offsets[chunk] + found[chunk].size();

@@ -352,10 +352,20 @@ namespace fsci::transfer::cli
       const std::vector<double> source_values =
         exact_dofs(source, options.field);
 
-      const auto   assembly_start = std::chrono::steady_clock::now();
+      // The assembly is timed as the best of `repeat` runs, like the apply:
+      // a single run on a loaded machine says more about the load than
+      // about the assembly.
+      auto         assembly_start = std::chrono::steady_clock::now();
       L2Projection forward =
         make_projection(source, target, projection_options);
-      const double assembly_seconds = seconds_since(assembly_start);
+      double assembly_seconds = seconds_since(assembly_start);
+      for (int r = 1; r < options.repeat; ++r)
+        {
+          assembly_start = std::chrono::steady_clock::now();
+          forward        = make_projection(source, target, projection_options);
+          assembly_seconds =
+            std::min(assembly_seconds, seconds_since(assembly_start));
+        }
 
       std::vector<double> target_values(target.n_dofs());
       const auto          apply_start = std::chrono::steady_clock::now();
@@ -488,7 +498,7 @@ namespace fsci::transfer::cli
            "MESH: a gmsh .msh file, or an OpenFOAM case or polyMesh directory\n"
            "(cell-wise sides only). Metrics go to --output, else to standard\n"
            "output; --fields writes out.h5 and out.xdmf. --threads defaults to "
-           "1,\n--repeat (applications of T, timed) to 1.\n";
+           "1,\n--repeat (assemblies and applications of T, timed) to 1.\n";
   }
 
   int

@@ -2,6 +2,7 @@
 
 #include "transfer_lib/geometry/clipping.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,128 +14,109 @@ namespace fsci::transfer::internal
     // coordinate bits (x: bit 0, y: bit 1, z: bit 2).
     constexpr std::array<int, 8> hexahedron_bits{0, 1, 3, 2, 4, 5, 7, 6};
 
-    // Reference basis of the non-simplex cells and its gradient with
-    // respect to the reference coordinates xi.
+    // Reference basis of the non-simplex cells, without the gradient: the
+    // hot path of the quadrature on Q1 cells.
     void
-    reference_basis(CellType     type,
-                    const Point &xi,
-                    double      *values,
-                    Point       *gradients)
+    reference_values(CellType type, const Point &xi, double *values)
     {
       switch (type)
         {
           case CellType::quadrilateral:
+            values[0] = (1 - xi[0]) * (1 - xi[1]);
+            values[1] = xi[0] * (1 - xi[1]);
+            values[2] = xi[0] * xi[1];
+            values[3] = (1 - xi[0]) * xi[1];
+            return;
+          case CellType::hexahedron:
             {
-              const double x = xi[0], y = xi[1];
-              values[0]    = (1 - x) * (1 - y);
-              values[1]    = x * (1 - y);
-              values[2]    = x * y;
-              values[3]    = (1 - x) * y;
-              gradients[0] = {-(1 - y), -(1 - x), 0.0};
-              gradients[1] = {1 - y, -x, 0.0};
-              gradients[2] = {y, x, 0.0};
-              gradients[3] = {-y, 1 - x, 0.0};
+              const double lower[3]  = {1 - xi[0], 1 - xi[1], 1 - xi[2]};
+              const double bottom[4] = {lower[0] * lower[1],
+                                        xi[0] * lower[1],
+                                        xi[0] * xi[1],
+                                        lower[0] * xi[1]};
+              for (int n = 0; n < 4; ++n)
+                {
+                  values[n]     = bottom[n] * lower[2];
+                  values[n + 4] = bottom[n] * xi[2];
+                }
               return;
             }
-          case CellType::hexahedron:
-            for (int n = 0; n < 8; ++n)
-              {
-                double factor[3], derivative[3];
-                for (int d = 0; d < 3; ++d)
-                  {
-                    const bool upper = (hexahedron_bits[n] >> d) & 1;
-                    factor[d]        = upper ? xi[d] : 1.0 - xi[d];
-                    derivative[d]    = upper ? 1.0 : -1.0;
-                  }
-                values[n]    = factor[0] * factor[1] * factor[2];
-                gradients[n] = {derivative[0] * factor[1] * factor[2],
-                                factor[0] * derivative[1] * factor[2],
-                                factor[0] * factor[1] * derivative[2]};
-              }
-            return;
           case CellType::prism:
             {
               const double lambda[3] = {1.0 - xi[0] - xi[1], xi[0], xi[1]};
-              const Point  lambda_gradient[3]   = {{-1.0, -1.0, 0.0},
-                                                   {1.0, 0.0, 0.0},
-                                                   {0.0, 1.0, 0.0}};
-              const double height[2]            = {1.0 - xi[2], xi[2]};
-              const double height_derivative[2] = {-1.0, 1.0};
-              for (int level = 0; level < 2; ++level)
-                for (int i = 0; i < 3; ++i)
-                  {
-                    const int n  = 3 * level + i;
-                    values[n]    = lambda[i] * height[level];
-                    gradients[n] = {lambda_gradient[i][0] * height[level],
-                                    lambda_gradient[i][1] * height[level],
-                                    lambda[i] * height_derivative[level]};
-                  }
+              for (int i = 0; i < 3; ++i)
+                {
+                  values[i]     = lambda[i] * (1.0 - xi[2]);
+                  values[i + 3] = lambda[i] * xi[2];
+                }
               return;
             }
           case CellType::triangle:
           case CellType::tetrahedron:
             break;
         }
-      throw std::logic_error("reference_basis: simplices are affine");
+      throw std::logic_error("reference_values: simplices are affine");
     }
 
-    // Solves the dim x dim system a x = b in place (Cramer's rule; the
-    // systems are Jacobians of valid cells, far from singular).
-    bool
-    solve(int dim, const double a[3][3], const double b[3], double x[3])
+    // The cell map in monomial form (see CellMap) and its Jacobian, given by
+    // its columns (derivatives with respect to each reference coordinate).
+    void
+    evaluate_map(const CellMap &map, const Point &xi, Point &x, Point *columns)
+    {
+      const auto  &c = map.monomials;
+      const double X = xi[0], Y = xi[1], Z = xi[2];
+      for (int d = 0; d < 3; ++d)
+        {
+          x[d] = c[0][d] + c[1][d] * X + c[2][d] * Y + c[4][d] * Z +
+                 c[3][d] * X * Y + c[5][d] * X * Z + c[6][d] * Y * Z +
+                 c[7][d] * X * Y * Z;
+          columns[0][d] = c[1][d] + c[3][d] * Y + c[5][d] * Z + c[7][d] * Y * Z;
+          columns[1][d] = c[2][d] + c[3][d] * X + c[6][d] * Z + c[7][d] * X * Z;
+          columns[2][d] = c[4][d] + c[5][d] * X + c[6][d] * Y + c[7][d] * X * Y;
+        }
+    }
+
+    Point
+    cross(const Point &u, const Point &v)
+    {
+      return {u[1] * v[2] - u[2] * v[1],
+              u[2] * v[0] - u[0] * v[2],
+              u[0] * v[1] - u[1] * v[0]};
+    }
+
+    double
+    dot(const Point &u, const Point &v)
+    {
+      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    }
+
+    double
+    determinant(int dim, const Point *columns)
     {
       if (dim == 2)
-        {
-          const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-          if (det == 0.0)
-            return false;
-          x[0] = (b[0] * a[1][1] - a[0][1] * b[1]) / det;
-          x[1] = (a[0][0] * b[1] - b[0] * a[1][0]) / det;
-          return true;
-        }
-      const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                         a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                         a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-      if (det == 0.0)
-        return false;
-      for (int column = 0; column < 3; ++column)
-        {
-          double m[3][3];
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c)
-              m[r][c] = c == column ? b[r] : a[r][c];
-          x[column] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) /
-                      det;
-        }
-      return true;
+        return columns[0][0] * columns[1][1] - columns[0][1] * columns[1][0];
+      return dot(columns[0], cross(columns[1], columns[2]));
     }
 
-    // Cell map and its Jacobian (rows: physical coordinates, columns:
-    // reference coordinates) at xi.
+    // Rows of the inverse of the matrix with the given columns (the
+    // Jacobians of valid cells are far from singular).
     void
-    cell_map(CellType     type,
-             int          dim,
-             const Point *nodes,
-             const Point &xi,
-             Point       &x,
-             double       jacobian[3][3],
-             double      *values)
+    inverse_rows(int dim, const Point *columns, Point *rows)
     {
-      Point gradients[max_cell_nodes];
-      reference_basis(type, xi, values, gradients);
-      x = {0.0, 0.0, 0.0};
+      const double inverse = 1.0 / determinant(dim, columns);
+      if (dim == 2)
+        {
+          rows[0] = {columns[1][1] * inverse, -columns[1][0] * inverse, 0.0};
+          rows[1] = {-columns[0][1] * inverse, columns[0][0] * inverse, 0.0};
+          rows[2] = {0.0, 0.0, 0.0};
+          return;
+        }
+      rows[0] = cross(columns[1], columns[2]);
+      rows[1] = cross(columns[2], columns[0]);
+      rows[2] = cross(columns[0], columns[1]);
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-          jacobian[r][c] = 0.0;
-      for (int n = 0; n < nodes_per_cell(type); ++n)
-        for (int r = 0; r < dim; ++r)
-          {
-            x[r] += values[n] * nodes[n][r];
-            for (int c = 0; c < dim; ++c)
-              jacobian[r][c] += nodes[n][r] * gradients[n][c];
-          }
+        for (int d = 0; d < 3; ++d)
+          rows[r][d] *= inverse;
     }
 
     // Reference coordinates of the physical point x: the linearised inverse,
@@ -142,70 +124,37 @@ namespace fsci::transfer::internal
     // steps from there on the moderately distorted cells that validation
     // accepts.
     Point
-    inverse_map(CellType                    type,
-                int                         dim,
-                const Point                *nodes,
-                const CellMapLinearisation &linearisation,
-                const Point                &x)
+    inverse_map(const CellMap &map, const Point &x)
     {
-      Point xi = linearisation.reference_centre;
-      for (int r = 0; r < dim; ++r)
-        for (int c = 0; c < dim; ++c)
-          xi[r] += linearisation.inverse_jacobian[r][c] *
-                   (x[c] - linearisation.mapped_centre[c]);
-      if (linearisation.affine)
+      Point xi = map.reference_centre;
+      for (int r = 0; r < map.dim; ++r)
+        xi[r] += dot(map.inverse_jacobian[r],
+                     {x[0] - map.mapped_centre[0],
+                      x[1] - map.mapped_centre[1],
+                      x[2] - map.mapped_centre[2]});
+      if (map.affine)
         return xi;
-      double values[max_cell_nodes];
       for (int iteration = 0; iteration < 30; ++iteration)
         {
-          Point  mapped;
-          double jacobian[3][3];
-          cell_map(type, dim, nodes, xi, mapped, jacobian, values);
-          const double residual[3] = {mapped[0] - x[0],
-                                      mapped[1] - x[1],
-                                      mapped[2] - x[2]};
-          double       step[3]     = {0.0, 0.0, 0.0};
-          if (!solve(dim, jacobian, residual, step))
-            break;
-          double largest = 0.0;
-          for (int d = 0; d < dim; ++d)
+          Point mapped, columns[3], rows[3];
+          evaluate_map(map, xi, mapped, columns);
+          inverse_rows(map.dim, columns, rows);
+          const Point residual{mapped[0] - x[0],
+                               mapped[1] - x[1],
+                               mapped[2] - x[2]};
+          double      largest = 0.0;
+          for (int d = 0; d < map.dim; ++d)
             {
-              xi[d] -= step[d];
-              largest = std::max(largest, std::abs(step[d]));
+              const double step = dot(rows[d], residual);
+              xi[d] -= step;
+              largest = std::max(largest, std::abs(step));
             }
-          // Quadratic convergence: after a step of 1e-13 the error is at
-          // round-off.
-          if (largest < 1e-13)
+          // Quadratic convergence: the error after a step s is of the order
+          // of s^2 times the cell's distortion, round-off for s < 1e-8.
+          if (!(largest >= 1e-8))
             break;
         }
       return xi;
-    }
-
-    // Reference coordinates of the nodes.
-    Point
-    reference_node(CellType type, int n)
-    {
-      switch (type)
-        {
-          case CellType::quadrilateral:
-            {
-              constexpr double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-              return {corners[n][0], corners[n][1], 0.0};
-            }
-          case CellType::hexahedron:
-            return {double(hexahedron_bits[n] & 1),
-                    double((hexahedron_bits[n] >> 1) & 1),
-                    double((hexahedron_bits[n] >> 2) & 1)};
-          case CellType::prism:
-            {
-              constexpr double corners[3][2] = {{0, 0}, {1, 0}, {0, 1}};
-              return {corners[n % 3][0], corners[n % 3][1], double(n / 3)};
-            }
-          case CellType::triangle:
-          case CellType::tetrahedron:
-            break;
-        }
-      throw std::logic_error("reference_node: simplices are affine");
     }
 
     // Three-point Gauss rule on [0, 1] (exact to degree 5).
@@ -216,64 +165,79 @@ namespace fsci::transfer::internal
     constexpr std::array<double, 3> gauss_weights{5.0 / 18.0,
                                                   8.0 / 18.0,
                                                   5.0 / 18.0};
-
-    double
-    determinant(int dim, const double a[3][3])
-    {
-      if (dim == 2)
-        return a[0][0] * a[1][1] - a[0][1] * a[1][0];
-      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    }
   } // namespace
 
-  CellMapLinearisation
-  linearise(CellType type, const Point *nodes)
+  CellMap
+  make_cell_map(CellType type, const Point *nodes)
   {
-    const int            dim = dimension_of(type);
-    CellMapLinearisation linearisation;
-    linearisation.reference_centre = type == CellType::prism ?
-                                       Point{1.0 / 3.0, 1.0 / 3.0, 0.5} :
-                                       Point{0.5, 0.5, dim == 3 ? 0.5 : 0.0};
-    double jacobian[3][3];
-    double values[max_cell_nodes];
-    cell_map(type,
-             dim,
-             nodes,
-             linearisation.reference_centre,
-             linearisation.mapped_centre,
-             jacobian,
-             values);
-    // Inverse Jacobian, column by column.
-    for (int c = 0; c < dim; ++c)
+    CellMap map;
+    map.dim = dimension_of(type);
+    auto &c = map.monomials;
+    if (type == CellType::prism)
       {
-        double unit[3]   = {0.0, 0.0, 0.0};
-        double column[3] = {0.0, 0.0, 0.0};
-        unit[c]          = 1.0;
-        solve(dim, jacobian, unit, column);
-        for (int r = 0; r < dim; ++r)
-          linearisation.inverse_jacobian[r][c] = column[r];
-      }
-    // Affine if every node lies where the linearisation puts it.
-    double size = 0.0, deviation = 0.0;
-    for (int n = 0; n < nodes_per_cell(type); ++n)
-      {
-        const Point xi = reference_node(type, n);
-        for (int r = 0; r < dim; ++r)
+        // sum_i lambda_i(xi, eta) (X_i + zeta (X_{i+3} - X_i)), with
+        // lambda = (1 - xi - eta, xi, eta).
+        for (int d = 0; d < 3; ++d)
           {
-            double predicted = linearisation.mapped_centre[r];
-            for (int c = 0; c < dim; ++c)
-              predicted +=
-                jacobian[r][c] * (xi[c] - linearisation.reference_centre[c]);
-            deviation = std::max(deviation, std::abs(predicted - nodes[n][r]));
-            size =
-              std::max(size,
-                       std::abs(nodes[n][r] - linearisation.mapped_centre[r]));
+            const double rise[3] = {nodes[3][d] - nodes[0][d],
+                                    nodes[4][d] - nodes[1][d],
+                                    nodes[5][d] - nodes[2][d]};
+            c[0][d]              = nodes[0][d];
+            c[1][d]              = nodes[1][d] - nodes[0][d];
+            c[2][d]              = nodes[2][d] - nodes[0][d];
+            c[4][d]              = rise[0];
+            c[5][d]              = rise[1] - rise[0];
+            c[6][d]              = rise[2] - rise[0];
           }
       }
-    linearisation.affine = deviation <= 1e-13 * size;
-    return linearisation;
+    else
+      {
+        // Tensor-product cells: node n sits at the reference corner with the
+        // coordinate bits b_n, and the coefficient of the monomial of the
+        // coordinates in S is sum over b_n within S of
+        // (-1)^(|S| - |b_n|) X_n.
+        constexpr std::array<int, 4> quadrilateral_bits{0, 1, 3, 2};
+        const int                    n = nodes_per_cell(type);
+        for (int subset = 0; subset < (map.dim == 2 ? 4 : 8); ++subset)
+          for (int node = 0; node < n; ++node)
+            {
+              const int bits = type == CellType::hexahedron ?
+                                 hexahedron_bits[node] :
+                                 quadrilateral_bits[node];
+              if ((bits & ~subset) != 0)
+                continue;
+              const int sign =
+                (__builtin_popcount(subset) - __builtin_popcount(bits)) % 2 ?
+                  -1 :
+                  1;
+              for (int d = 0; d < 3; ++d)
+                c[subset][d] += sign * nodes[node][d];
+            }
+      }
+    map.reference_centre = type == CellType::prism ?
+                             Point{1.0 / 3.0, 1.0 / 3.0, 0.5} :
+                             Point{0.5, 0.5, map.dim == 3 ? 0.5 : 0.0};
+    Point columns[3];
+    evaluate_map(map, map.reference_centre, map.mapped_centre, columns);
+    Point rows[3];
+    inverse_rows(map.dim, columns, rows);
+    for (int r = 0; r < 3; ++r)
+      map.inverse_jacobian[r] = rows[r];
+    // Affine when the bilinear and trilinear terms vanish (relative to the
+    // size of the cell).
+    double size = 0.0, nonlinear = 0.0;
+    for (int d = 0; d < 3; ++d)
+      {
+        size = std::max(
+          {size, std::abs(c[1][d]), std::abs(c[2][d]), std::abs(c[4][d])});
+        nonlinear = std::max({nonlinear,
+                              std::abs(c[3][d]),
+                              std::abs(c[5][d]),
+                              std::abs(c[6][d]),
+                              std::abs(c[7][d])});
+      }
+    map.affine = nonlinear <= 1e-14 * size;
+    return map;
   }
 
   int
@@ -298,15 +262,15 @@ namespace fsci::transfer::internal
                     const Point             *nodes,
                     const CellDecomposition &split)
   {
-    const int dim                                  = dimension_of(type);
-    const int n                                    = nodes_per_cell(type);
-    double    mass[max_cell_nodes][max_cell_nodes] = {};
+    const int  dim                                  = dimension_of(type);
+    const int  n                                    = nodes_per_cell(type);
+    double     mass[max_cell_nodes][max_cell_nodes] = {};
+    const auto map = make_cell_map(type, nodes);
     if (!split.exact)
       {
         const int  degree = 2 * polynomial_degree(type);
         const auto rule   = dim == 2 ? geometry::triangle_quadrature(degree) :
                                        geometry::tetrahedron_quadrature(degree);
-        const auto linearisation = linearise(type, nodes);
         for (int s = 0; s < split.n_simplices; ++s)
           {
             Point corners[4];
@@ -326,11 +290,9 @@ namespace fsci::transfer::internal
                 for (int v = 0; v <= dim; ++v)
                   for (int d = 0; d < dim; ++d)
                     x[d] += rule.barycentric[q * (dim + 1) + v] * corners[v][d];
-                const Point xi =
-                  inverse_map(type, dim, nodes, linearisation, x);
-                double values[max_cell_nodes];
-                Point  gradients[max_cell_nodes];
-                reference_basis(type, xi, values, gradients);
+                const Point xi = inverse_map(map, x);
+                double      values[max_cell_nodes];
+                reference_values(type, xi, values);
                 const double weight = rule.weights[q] * measure;
                 for (int i = 0; i < n; ++i)
                   for (int j = 0; j < n; ++j)
@@ -358,11 +320,11 @@ namespace fsci::transfer::internal
                 xi[1] = gauss_points[b] * (1.0 - gauss_points[a]);
                 weight *= 1.0 - gauss_points[a];
               }
-            Point  x;
-            double jacobian[3][3];
+            Point  x, columns[3];
             double values[max_cell_nodes];
-            cell_map(type, dim, nodes, xi, x, jacobian, values);
-            const double factor = weight * determinant(dim, jacobian);
+            evaluate_map(map, xi, x, columns);
+            reference_values(type, xi, values);
+            const double factor = weight * determinant(dim, columns);
             for (int i = 0; i < n; ++i)
               for (int j = 0; j < n; ++j)
                 mass[i][j] += factor * values[i] * values[j];
@@ -410,16 +372,14 @@ namespace fsci::transfer::internal
                       gradient[i][1] * x[1] + gradient[i][2] * x[2];
         return;
       }
-    const Point xi = inverse_map(type, dim, nodes.data(), linearisation, x);
-    double      basis[max_cell_nodes];
-    Point       gradients[max_cell_nodes];
-    reference_basis(type, xi, basis, gradients);
+    const Point xi = inverse_map(map, x);
     if (dual == nullptr)
       {
-        for (int i = 0; i < n_functions; ++i)
-          values[i] = basis[i];
+        reference_values(type, xi, values);
         return;
       }
+    double basis[max_cell_nodes];
+    reference_values(type, xi, basis);
     for (int i = 0; i < n_functions; ++i)
       {
         double sum = 0.0;
@@ -518,9 +478,7 @@ namespace fsci::transfer::internal
       }
     functions.affine = false;
     functions.degree = polynomial_degree(type);
-    for (int n = 0; n < functions.n_functions; ++n)
-      functions.nodes[n] = nodes[n];
-    functions.linearisation = linearise(type, nodes);
+    functions.map    = make_cell_map(type, nodes);
     if (dual_basis)
       {
         if (dual == nullptr)

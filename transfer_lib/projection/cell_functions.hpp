@@ -47,16 +47,24 @@ namespace fsci::transfer::internal
   int
   polynomial_degree(CellType type);
 
-  struct CellMapLinearisation
+  // The map of a quadrilateral, hexahedron or prism from its reference cell,
+  // as a polynomial: x(xi) = sum over subsets S of the reference coordinates
+  // of monomials[S] prod_{d in S} xi_d (S as a bit mask: 1 = xi, 2 = eta,
+  // 4 = zeta), and its linearisation at the reference centre, which is the
+  // exact inverse when the map is affine (parallelogram, parallelepiped,
+  // prism with a translated top) and the start of Newton's method otherwise.
+  struct CellMap
   {
+    int                  dim    = 0;
     bool                 affine = false;
+    std::array<Point, 8> monomials{};
     Point                reference_centre{};
     Point                mapped_centre{};
     std::array<Point, 3> inverse_jacobian{}; // rows
   };
 
-  CellMapLinearisation
-  linearise(CellType type, const Point *nodes);
+  CellMap
+  make_cell_map(CellType type, const Point *nodes);
 
   struct CellFunctions
   {
@@ -72,14 +80,10 @@ namespace fsci::transfer::internal
     std::array<Point, max_cell_nodes>  gradient{};
 
     // Non-affine case.
-    CellType                          type = CellType::triangle;
-    int                               dim  = 0;
-    std::array<Point, max_cell_nodes> nodes{};
-    const DualCoefficients           *dual = nullptr;
-    // The cell map linearised at the reference centre: its exact inverse
-    // when the map is affine (parallelogram, parallelepiped, prism with a
-    // translated top), else the start of Newton's method.
-    CellMapLinearisation linearisation;
+    CellType                type = CellType::triangle;
+    int                     dim  = 0;
+    const DualCoefficients *dual = nullptr;
+    CellMap                 map;
 
     // values[i] for i < n_functions at the local point x.
     void

@@ -12,7 +12,6 @@
 #include <limits>
 #include <mutex>
 #include <numeric>
-#include <omp.h>
 #include <sstream>
 
 namespace fsci::transfer
@@ -35,7 +34,7 @@ namespace fsci::transfer
 
     // A nodal target dof counts as covered when the covered part of its
     // support differs from the support by at most this fraction (round-off
-    // of the clipping), see the class comment in the header.
+    // of the clipping); see "Coverage" at the top of the header.
     constexpr double full_cover_tolerance = 1e-9;
 
     // Exceptions must not leave an OpenMP region: a loop catches them, keeps
@@ -454,7 +453,10 @@ namespace fsci::transfer
     {
       if (dim == 2)
         {
-          ClippedPolygon piece;
+          // One piece per thread, reused: constructing one clears its
+          // whole fixed-capacity storage, which would cost more than the
+          // clipping of a small simplex.
+          thread_local ClippedPolygon piece;
           piece.set_triangle({simplex[0][0], simplex[0][1]},
                              {simplex[1][0], simplex[1][1]},
                              {simplex[2][0], simplex[2][1]});
@@ -464,7 +466,7 @@ namespace fsci::transfer
           return integrate_piece(
             piece, 2, target_functions, source_functions, local);
         }
-      ClippedPolyhedron piece;
+      thread_local ClippedPolyhedron piece;
       piece.set_tetrahedron(simplex[0], simplex[1], simplex[2], simplex[3]);
       for (int k = 0; k < n_planes; ++k)
         if (!piece.clip(planes_3[k]))

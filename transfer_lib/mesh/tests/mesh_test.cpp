@@ -310,6 +310,31 @@ TEST(Validate, RejectsBadFiniteElementMeshes)
   EXPECT_THROW(good.add_cell(CellType::tetrahedron, {0, 1, 2}), InputError);
 }
 
+TEST(Validate, ReportsTheSmallestFailingCellOnAnyNumberOfThreads)
+{
+  auto mesh = simplex_grid(3, {6, 6, 6});
+  mesh.name = "solid mesh 'many.msh'";
+  // Cells 1000 and 7 inverted: with several threads the check of cell 1000
+  // may finish first, yet the message names cell 7.
+  for (Index cell : {1000, 7})
+    std::swap(mesh.cell_nodes[4 * cell + 1], mesh.cell_nodes[4 * cell + 2]);
+  for (int threads : {1, 2, 3})
+    {
+      std::string message;
+      try
+        {
+          validate(mesh, threads);
+        }
+      catch (const InputError &error)
+        {
+          message = error.what();
+        }
+      EXPECT_EQ(message.rfind("solid mesh 'many.msh': cell 7 is inverted", 0),
+                0u)
+        << message;
+    }
+}
+
 TEST(Validate, RejectsBadPolyhedralMeshes)
 {
   PolyhedralMesh square;

@@ -1,0 +1,36 @@
+# solid_dealii: the deal.II solid (thermo-elasticity, heat). All of deal.II's
+# CMake setup is confined to this directory: every target here calls
+# deal_ii_setup_target because the macro sets include directories privately.
+find_package(deal.II 9.4 REQUIRED QUIET
+  HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II
+        /usr/lib/x86_64-linux-gnu/cmake/deal.II)
+message(STATUS "deal.II ${DEAL_II_PACKAGE_VERSION} for solid_dealii")
+if(NOT DEAL_II_WITH_TRILINOS OR NOT DEAL_II_WITH_P4EST OR NOT DEAL_II_WITH_MPI)
+  message(FATAL_ERROR "solid_dealii needs deal.II with MPI, p4est and Trilinos")
+endif()
+
+# One translation unit per class, each explicitly instantiated for dim = 2
+# and 3, so that an edit recompiles one file and the build stays parallel.
+add_library(fsci_solid STATIC
+  gmsh_physical_names.cc
+  parameters.cc
+  solid_model.cc
+  elasticity_solver.cc
+  heat_solver.cc
+  field_writer.cc
+  thermo_elastic_problem.cc)
+add_library(fsci::solid ALIAS fsci_solid)
+# Headers are included as "solid_dealii/<header>.h".
+target_include_directories(fsci_solid PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(fsci_solid PRIVATE -Wall -Wextra)
+# An explicit flavour: the macro otherwise derives it from CMAKE_BUILD_TYPE
+# and stops on anything but Debug or Release.
+deal_ii_setup_target(fsci_solid RELEASE)
+
+add_executable(fsci-solid main.cc)
+deal_ii_setup_target(fsci-solid RELEASE)
+target_link_libraries(fsci-solid fsci_solid)
+
+if(FSCI_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

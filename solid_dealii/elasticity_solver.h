@@ -1,0 +1,183 @@
+#ifndef FSCI_SOLID_ELASTICITY_SOLVER_H
+#define FSCI_SOLID_ELASTICITY_SOLVER_H
+
+#include "solid_dealii/solid_model.h"
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/types.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_system.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <vector>
+
+namespace fsci::solid
+{
+  /**
+   * Quasi-static small-strain thermo-elasticity on the model's mesh:
+   * find u with
+   *   ∫ ε(v) : σ(u, T) = ∫ f · v + ∫_Γt t · v − ∫_Γp p n · v + v · F_ext
+   * for all v vanishing on the constrained components, with σ the law of
+   * ThermoElasticMaterial and F_ext the external nodal forces (the
+   * coupler's Tᵀλ). CG with Trilinos ML as the preconditioner.
+   */
+  template <int dim>
+  class ElasticitySolver
+  {
+  public:
+    using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+    explicit ElasticitySolver(const SolidModel<dim> &model);
+
+    /**
+     * Distribute the degrees of freedom; the temperature field (which the
+     * heat solver updates in place) is read at every solve.
+     */
+    void
+    setup(const dealii::DoFHandler<dim> &temperature_dof_handler,
+          const VectorType              &temperature);
+
+    /** Solve the equilibrium at the model time; the velocity is zero. */
+    void
+    solve();
+
+    /**
+     * One Newmark step of ρ ü − ∇·σ = f to the model time from the state
+     * of time − time_step, in displacement form:
+     *   (K + M / (β Δt²)) uⁿ⁺¹ = Fⁿ⁺¹ + M (uⁿ / (β Δt²) + vⁿ / (β Δt)
+     *                                      + (1 / (2β) − 1) aⁿ),
+     * then aⁿ⁺¹ and vⁿ⁺¹ from the Newmark relations. The state after solve()
+     * is at rest (v = a = 0), consistent with the equilibrium it solved.
+     */
+    void
+    advance_newmark(const double time_step);
+
+    /**
+     * Forces per degree of freedom, added to the right-hand side at every
+     * solve until replaced; a vector with the partition of
+     * locally_owned_dofs(). Zero after setup().
+     */
+    void
+    set_external_nodal_forces(const VectorType &forces);
+
+    const dealii::DoFHandler<dim> &
+    dof_handler() const
+    {
+      return displacement_dof_handler;
+    }
+
+    const dealii::IndexSet &
+    locally_owned_dofs() const
+    {
+      return owned_dofs;
+    }
+
+    /** The displacement with ghost entries. */
+    const VectorType &
+    displacement() const
+    {
+      return ghosted_displacement;
+    }
+
+    /** The velocity with ghost entries (zero after solve()). */
+    const VectorType &
+    velocity() const
+    {
+      return ghosted_velocity;
+    }
+
+    /**
+     * The mean of one displacement component over a boundary (all ranks):
+     * a probe of, e.g., the tip of a cantilever.
+     */
+    double
+    boundary_mean_displacement(const dealii::types::boundary_id boundary_id,
+                               const unsigned int               component) const;
+
+    /** The displacement on the locally owned degrees of freedom only. */
+    const VectorType &
+    locally_owned_displacement() const
+    {
+      return owned_displacement;
+    }
+
+    unsigned int
+    last_iteration_count() const
+    {
+      return iterations;
+    }
+
+    /**
+     * Stress averaged over each locally owned cell (index: active cell
+     * index) and the cell average of the von Mises stress.
+     */
+    void
+    compute_cell_stresses(
+      std::vector<dealii::SymmetricTensor<2, dim>> &mean_stress,
+      std::vector<double>                          &mean_von_mises) const;
+
+    /**
+     * max over all quadrature points of max_ij |σ_h,ij − expected_ij|: the
+     * check of cases whose exact stress is constant. Only the cells of one
+     * body if body_id is given.
+     */
+    double
+    max_stress_deviation(
+      const dealii::SymmetricTensor<2, dim> &expected_stress,
+      const dealii::types::material_id       body_id =
+        dealii::numbers::invalid_material_id) const;
+
+    /** max over the degrees of freedom of |u_h − interpolant of exact|. */
+    double
+    max_nodal_displacement_deviation(
+      const dealii::Function<dim> &exact_displacement) const;
+
+  private:
+    /**
+     * The system at the model time. mass_coefficient = 1 / (β Δt²) adds
+     * that multiple of the mass matrix and ∫ ρ history · v to the load
+     * (Newmark); zero for equilibrium, with history unused.
+     */
+    void
+    assemble(const double mass_coefficient, const VectorType &history);
+
+    /** CG + ML on the assembled system; the result into owned_displacement. */
+    void
+    solve_linear_system();
+
+    /** Call visitor(stress, von Mises, JxW) at every quadrature point. */
+    template <typename Visitor>
+    void
+    for_each_stress(const Visitor &visitor) const;
+
+    const SolidModel<dim>         &model;
+    dealii::FESystem<dim>          fe;
+    dealii::DoFHandler<dim>        displacement_dof_handler;
+    dealii::IndexSet               owned_dofs;
+    dealii::IndexSet               relevant_dofs;
+    dealii::AffineConstraints<double> constraints;
+    dealii::TrilinosWrappers::SparseMatrix system_matrix;
+    VectorType                     system_rhs;
+    VectorType                     external_forces;
+    VectorType                     owned_displacement;
+    VectorType                     ghosted_displacement;
+    VectorType                     owned_velocity;
+    VectorType                     owned_acceleration;
+    VectorType                     ghosted_velocity;
+    /** c0 uⁿ + c1 vⁿ + c2 aⁿ of a Newmark step, ghosted for the assembly. */
+    VectorType                     ghosted_history;
+
+    const dealii::DoFHandler<dim> *temperature_dof_handler = nullptr;
+    const VectorType              *temperature             = nullptr;
+    unsigned int                   iterations              = 0;
+  };
+} // namespace fsci::solid
+
+#endif

@@ -1,0 +1,44 @@
+#ifndef FSCI_SOLID_FIELD_WRITER_H
+#define FSCI_SOLID_FIELD_WRITER_H
+
+#include "solid_dealii/elasticity_solver.h"
+#include "solid_dealii/heat_solver.h"
+
+#include <deal.II/base/data_out_base.h>
+
+#include <string>
+#include <vector>
+
+namespace fsci::solid
+{
+  /**
+   * Fields of written steps as one HDF5 file per step (mesh and data) and one
+   * XDMF file that lists all of them with their times, rewritten at every
+   * step so that a run that stops early leaves a readable series. Fields:
+   * displacement, velocity, temperature (nodal), stress components and von
+   * Mises stress (cell averages).
+   */
+  template <int dim>
+  class FieldWriter
+  {
+  public:
+    explicit FieldWriter(const SolidModel<dim> &model);
+
+    void
+    write(const unsigned int                               step,
+          const double                                     time,
+          const ElasticitySolver<dim>                     &elasticity,
+          const typename ElasticitySolver<dim>::VectorType &velocity,
+          const HeatSolver<dim>                           &heat);
+
+    /** The XDMF file (inside Output/Directory). */
+    std::string
+    xdmf_file() const;
+
+  private:
+    const SolidModel<dim>  &model;
+    std::vector<dealii::XDMFEntry> entries;
+  };
+} // namespace fsci::solid
+
+#endif

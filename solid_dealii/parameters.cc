@@ -1,0 +1,413 @@
+#include "solid_dealii/parameters.h"
+
+#include "solid_dealii/input_error.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/patterns.h>
+#include <deal.II/base/utilities.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace fsci::solid
+{
+  using dealii::ParameterAcceptor;
+  namespace Patterns = dealii::Patterns;
+
+  namespace
+  {
+    /** "0; 0" in 2D, "0; 0; 0" in 3D: a zero vector expression. */
+    std::string
+    zero_vector_expression(const unsigned int dimension)
+    {
+      std::string expression = "0";
+      for (unsigned int d = 1; d < dimension; ++d)
+        expression += "; 0";
+      return expression;
+    }
+
+    const std::vector<std::string> axis_names = {"x", "y", "z"};
+
+    /** The message of a deal.II exception without its banner and stack. */
+    std::string
+    message_of(const dealii::ExceptionBase &exception)
+    {
+      std::ostringstream info;
+      exception.print_info(info);
+      return info.str();
+    }
+
+    void
+    check_unique(const std::vector<std::string> &names,
+                 const std::string              &entry,
+                 const std::string              &file_name)
+    {
+      std::set<std::string> seen;
+      for (const auto &name : names)
+        if (!seen.insert(name).second)
+          throw InputError("parameter file '" + file_name + "', entry '" +
+                           entry + "': the name '" + name +
+                           "' appears twice");
+    }
+  } // namespace
+
+
+  MeshParameters::MeshParameters(const unsigned int dimension)
+    : ParameterAcceptor("Mesh")
+    , dimension(dimension)
+    , lower_corner(dimension, 0.)
+    , upper_corner(dimension, 1.)
+    , subdivisions(dimension, 1)
+  {
+    add_parameter("Dimension",
+                  this->dimension,
+                  "Space dimension of the solid: 2 (plane strain) or 3.",
+                  this->prm,
+                  Patterns::Integer(2, 3));
+    add_parameter("Source",
+                  source,
+                  "Where the mesh comes from: a gmsh file with physical names "
+                  "for bodies and boundaries, or a built-in rectangle/box "
+                  "with the one body 'solid' and the boundaries x_min, x_max, "
+                  "y_min, y_max (, z_min, z_max).",
+                  this->prm,
+                  Patterns::Selection("gmsh|rectangle"));
+    add_parameter("Gmsh file",
+                  gmsh_file,
+                  "The .msh file (format 2.2 or 4.1, quadrilaterals or "
+                  "hexahedra) when Source = gmsh.");
+    add_parameter("Lower corner",
+                  lower_corner,
+                  "Rectangle/box: the corner with the smallest coordinates.");
+    add_parameter("Upper corner",
+                  upper_corner,
+                  "Rectangle/box: the corner with the largest coordinates.");
+    add_parameter("Subdivisions",
+                  subdivisions,
+                  "Rectangle/box: number of cells along each axis.");
+    add_parameter("Global refinements",
+                  global_refinements,
+                  "Uniform refinements of the coarse mesh.");
+    add_parameter("Polynomial degree",
+                  polynomial_degree,
+                  "Degree of the Lagrange elements (displacement and "
+                  "temperature).",
+                  this->prm,
+                  Patterns::Integer(1, 4));
+  }
+
+
+  MaterialParameters::MaterialParameters(
+    const unsigned int              dimension,
+    const std::vector<std::string> &body_names)
+    : ParameterAcceptor("Materials")
+    , body_names(body_names)
+  {
+    add_parameter("Bodies",
+                  this->body_names,
+                  "Names of the bodies (physical groups of the mesh's "
+                  "dimension); each has a subsection of the same name.");
+    for (const auto &name : body_names)
+      {
+        BodyParameters &body = bodies[name];
+        body.body_force      = zero_vector_expression(dimension);
+        enter_subsection(name);
+        add_parameter("Young's modulus",
+                      body.youngs_modulus,
+                      "E in Pa.",
+                      this->prm,
+                      Patterns::Double(0.));
+        add_parameter("Poisson's ratio",
+                      body.poisson_ratio,
+                      "nu, in (-1, 0.5).",
+                      this->prm,
+                      Patterns::Double(-1., 0.5));
+        add_parameter("Density",
+                      body.density,
+                      "rho in kg/m^3.",
+                      this->prm,
+                      Patterns::Double(0.));
+        add_parameter("Thermal expansion coefficient",
+                      body.thermal_expansion_coefficient,
+                      "alpha, linear, in 1/K.",
+                      this->prm,
+                      Patterns::Double());
+        add_parameter("Thermal conductivity",
+                      body.thermal_conductivity,
+                      "k in W/(m K).",
+                      this->prm,
+                      Patterns::Double(0.));
+        add_parameter("Specific heat capacity",
+                      body.specific_heat_capacity,
+                      "c in J/(kg K).",
+                      this->prm,
+                      Patterns::Double(0.));
+        add_parameter("Body force",
+                      body.body_force,
+                      "Force per unit volume in N/m^3, one expression in "
+                      "x, y, (z,) t per component, separated by ';'.");
+        leave_subsection();
+      }
+  }
+
+
+  BoundaryParameters::BoundaryParameters(
+    const unsigned int              dimension,
+    const std::vector<std::string> &boundary_names)
+    : ParameterAcceptor("Boundary conditions")
+    , boundary_names(boundary_names)
+  {
+    add_parameter("Boundaries",
+                  this->boundary_names,
+                  "Names of the boundaries that carry conditions (physical "
+                  "groups of one dimension less than the mesh); each has a "
+                  "subsection of the same name. Boundaries not listed are "
+                  "traction-free and insulated.");
+    std::string component_selection = "x|y";
+    if (dimension == 3)
+      component_selection += "|z";
+    for (const auto &name : boundary_names)
+      {
+        BoundaryConditionParameters &condition = boundaries[name];
+        condition.constrained_components =
+          std::vector<std::string>(axis_names.begin(),
+                                   axis_names.begin() + dimension);
+        condition.displacement = zero_vector_expression(dimension);
+        condition.traction     = zero_vector_expression(dimension);
+        enter_subsection(name);
+        add_parameter("Mechanical type",
+                      condition.mechanical_type,
+                      "free: traction-free; displacement: the components in "
+                      "'Constrained components' follow 'Displacement', the "
+                      "others are free; traction: 'Traction' (force per unit "
+                      "area); pressure: 'Pressure' along the inward normal.",
+                      this->prm,
+                      Patterns::Selection("free|displacement|traction|"
+                                          "pressure"));
+        add_parameter("Constrained components",
+                      condition.constrained_components,
+                      "For Mechanical type = displacement: the components "
+                      "held, e.g. 'x' for a roller on a plane x = const.",
+                      this->prm,
+                      Patterns::List(Patterns::Selection(component_selection),
+                                     0,
+                                     dimension));
+        add_parameter("Displacement",
+                      condition.displacement,
+                      "Prescribed displacement in m, one expression in x, y, "
+                      "(z,) t per component, separated by ';'.");
+        add_parameter("Traction",
+                      condition.traction,
+                      "Traction in Pa, one expression per component.");
+        add_parameter("Pressure",
+                      condition.pressure,
+                      "Pressure in Pa, positive pushing into the body.");
+        add_parameter("Thermal type",
+                      condition.thermal_type,
+                      "insulated (no flux), temperature (Dirichlet) or heat "
+                      "flux (Neumann).",
+                      this->prm,
+                      Patterns::Selection("insulated|temperature|heat flux"));
+        add_parameter("Temperature",
+                      condition.temperature,
+                      "Prescribed temperature in K for Thermal type = "
+                      "temperature.");
+        add_parameter("Heat flux",
+                      condition.heat_flux,
+                      "Heat flux into the body in W/m^2 for Thermal type = "
+                      "heat flux.");
+        leave_subsection();
+      }
+  }
+
+
+  TimeParameters::TimeParameters()
+    : ParameterAcceptor("Time")
+  {
+    add_parameter("Scheme",
+                  scheme,
+                  "quasi-static: equilibrium at every step; newmark: "
+                  "elastodynamics rho u'' - div sigma = f with the Newmark "
+                  "scheme, starting at rest from the equilibrium at t = 0.",
+                  this->prm,
+                  Patterns::Selection("quasi-static|newmark"));
+    add_parameter("End time",
+                  end_time,
+                  "Steps are solved at t = dt, 2 dt, ... up to this time, "
+                  "after the equilibrium at t = 0.",
+                  this->prm,
+                  Patterns::Double(0.));
+    add_parameter("Time step",
+                  time_step,
+                  "dt in s.",
+                  this->prm,
+                  Patterns::Double(0.));
+    add_parameter("Newmark beta",
+                  newmark_beta,
+                  "beta in (0, 0.5]; 1/4 with gamma = 1/2 conserves energy.",
+                  this->prm,
+                  Patterns::Double(0., 0.5));
+    add_parameter("Newmark gamma",
+                  newmark_gamma,
+                  "gamma in [0.5, 1]; above 1/2 damps numerically.",
+                  this->prm,
+                  Patterns::Double(0.5, 1.));
+  }
+
+
+  HeatParameters::HeatParameters()
+    : ParameterAcceptor("Heat")
+  {
+    add_parameter("Enabled",
+                  enabled,
+                  "Solve rho c dT/dt - k Laplace T = rho q. Off: the "
+                  "temperature stays at the initial temperature.");
+    add_parameter("Transient",
+                  transient,
+                  "true: theta scheme in time; false: the steady equation "
+                  "-k Laplace T = rho q at every step.");
+    add_parameter("Theta",
+                  theta,
+                  "Theta scheme: 0.5 Crank-Nicolson, 1 implicit Euler.",
+                  this->prm,
+                  Patterns::Double(0., 1.));
+    add_parameter("Initial temperature",
+                  initial_temperature,
+                  "T at t = 0 in K, an expression in x, y, (z).");
+    add_parameter("Reference temperature",
+                  reference_temperature,
+                  "T*, the stress-free temperature, in K.");
+    add_parameter("Heat source",
+                  heat_source,
+                  "q in W/kg, an expression in x, y, (z,) t.");
+  }
+
+
+  LinearSolverParameters::LinearSolverParameters()
+    : ParameterAcceptor("Linear solver")
+  {
+    add_parameter("Relative tolerance",
+                  relative_tolerance,
+                  "CG stops when the residual is below this times the norm "
+                  "of the right-hand side.",
+                  this->prm,
+                  Patterns::Double(0.));
+    add_parameter("Maximum iterations", maximum_iterations);
+    add_parameter("AMG aggregation threshold",
+                  aggregation_threshold,
+                  "Trilinos ML aggregation threshold of the algebraic "
+                  "multigrid preconditioner.",
+                  this->prm,
+                  Patterns::Double(0., 1.));
+  }
+
+
+  OutputParameters::OutputParameters()
+    : ParameterAcceptor("Output")
+  {
+    add_parameter("Directory",
+                  directory,
+                  "Where <Base name>.xdmf and <Base name>_<step>.h5 go.");
+    add_parameter("Base name", base_name);
+    add_parameter("Interval",
+                  interval,
+                  "Write every this many steps (step 0 included); 0 writes "
+                  "nothing.");
+  }
+
+
+  SolidParameters::SolidParameters(
+    const unsigned int              dimension,
+    const std::vector<std::string> &body_names,
+    const std::vector<std::string> &boundary_names)
+    : mesh(dimension)
+    , materials(dimension, body_names)
+    , boundary_conditions(dimension, boundary_names)
+  {}
+
+
+  std::unique_ptr<SolidParameters>
+  read_parameters(const std::string &file_name)
+  {
+    if (!std::ifstream(file_name))
+      throw InputError("cannot open the parameter file '" + file_name + "'");
+
+    // First pass: only the entries that decide which subsections exist.
+    unsigned int             dimension = 2;
+    std::vector<std::string> body_names{"solid"};
+    std::vector<std::string> boundary_names;
+    {
+      dealii::ParameterHandler names;
+      names.enter_subsection("Mesh");
+      names.add_parameter("Dimension", dimension, "", Patterns::Integer(2, 3));
+      names.leave_subsection();
+      names.enter_subsection("Materials");
+      names.add_parameter("Bodies", body_names);
+      names.leave_subsection();
+      names.enter_subsection("Boundary conditions");
+      names.add_parameter("Boundaries", boundary_names);
+      names.leave_subsection();
+      try
+        {
+          names.parse_input(file_name, "", /*skip_undefined=*/true);
+        }
+      catch (const dealii::ExceptionBase &exception)
+        {
+          throw InputError("parameter file '" + file_name +
+                           "': " + message_of(exception));
+        }
+    }
+    check_unique(body_names, "Materials/Bodies", file_name);
+    check_unique(boundary_names, "Boundary conditions/Boundaries", file_name);
+
+    // Second pass: everything, strictly. The acceptors declare into the
+    // global handler of ParameterAcceptor, so it must not hold the entries
+    // (bound to dead objects) of an earlier read.
+    ParameterAcceptor::prm.clear();
+    auto parameters =
+      std::make_unique<SolidParameters>(dimension, body_names, boundary_names);
+    try
+      {
+        ParameterAcceptor::initialize(file_name);
+      }
+    catch (const dealii::ExceptionBase &exception)
+      {
+        throw InputError("parameter file '" + file_name +
+                         "': " + message_of(exception));
+      }
+    parameters->file_name = file_name;
+    return parameters;
+  }
+
+
+  void
+  write_default_parameters(const std::string &file_name)
+  {
+    ParameterAcceptor::prm.clear();
+    const SolidParameters defaults(2, {"solid"}, {"x_min", "x_max"});
+    std::ofstream         file(file_name);
+    if (!file)
+      throw InputError("cannot write the default parameter file '" +
+                       file_name + "'");
+    ParameterAcceptor::declare_all_parameters();
+    // A runnable example rather than bare defaults: the unit square clamped
+    // on x = 0 and pulled down on x = 1.
+    dealii::ParameterHandler &prm = ParameterAcceptor::prm;
+    prm.enter_subsection("Boundary conditions");
+    prm.enter_subsection("x_min");
+    prm.set("Mechanical type", "displacement");
+    prm.leave_subsection();
+    prm.enter_subsection("x_max");
+    prm.set("Mechanical type", "traction");
+    prm.set("Traction", "0; -1e5");
+    prm.leave_subsection();
+    prm.leave_subsection();
+    prm.enter_subsection("Mesh");
+    prm.set("Subdivisions", "8, 8");
+    prm.leave_subsection();
+    ParameterAcceptor::prm.print_parameters(
+      file, dealii::ParameterHandler::OutputStyle::PRM);
+  }
+} // namespace fsci::solid

@@ -1,0 +1,188 @@
+#ifndef FSCI_SOLID_PARAMETERS_H
+#define FSCI_SOLID_PARAMETERS_H
+
+#include <deal.II/base/parameter_acceptor.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fsci::solid
+{
+  /**
+   * The parameters of the solid, one ParameterAcceptor per section of the
+   * .prm file. Vector-valued inputs are muparser expressions in x, y (, z)
+   * and t with one component per space dimension separated by ';'; the
+   * classes that use them parse and check them (SolidModel).
+   *
+   * The bodies and boundaries are subsections keyed by the physical names of
+   * the mesh. Their names must be known before the subsections can be
+   * declared, so a parameter file is read twice: once for "Mesh/Dimension",
+   * "Materials/Bodies" and "Boundary conditions/Boundaries" only, then in full
+   * (read_parameters()).
+   */
+
+  class MeshParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    explicit MeshParameters(const unsigned int dimension);
+
+    unsigned int dimension;
+    /** "gmsh" (a .msh file with physical names) or "rectangle". */
+    std::string               source = "rectangle";
+    std::string               gmsh_file;
+    std::vector<double>       lower_corner;
+    std::vector<double>       upper_corner;
+    std::vector<unsigned int> subdivisions;
+    unsigned int              global_refinements = 0;
+    unsigned int              polynomial_degree  = 1;
+  };
+
+
+  /** The material of one body (one physical volume or surface of the mesh). */
+  struct BodyParameters
+  {
+    double youngs_modulus                = 1e9;
+    double poisson_ratio                 = 0.3;
+    double density                       = 1000.;
+    double thermal_expansion_coefficient = 1e-5;
+    double thermal_conductivity          = 1.;
+    double specific_heat_capacity        = 1000.;
+    /** Force per unit volume, one expression per component. */
+    std::string body_force;
+  };
+
+  class MaterialParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    MaterialParameters(const unsigned int              dimension,
+                       const std::vector<std::string> &body_names);
+
+    std::vector<std::string>              body_names;
+    std::map<std::string, BodyParameters> bodies;
+  };
+
+
+  /** The conditions on one boundary (one physical surface or curve). */
+  struct BoundaryConditionParameters
+  {
+    /** free | displacement | traction | pressure */
+    std::string mechanical_type = "free";
+    /** For "displacement": the components held, a subset of x, y, z. */
+    std::vector<std::string> constrained_components;
+    std::string              displacement;
+    /** Force per unit area in the reference configuration. */
+    std::string traction;
+    /** Normal pressure, positive into the body. */
+    std::string pressure = "0";
+    /** insulated | temperature | heat flux */
+    std::string thermal_type = "insulated";
+    std::string temperature  = "0";
+    /** Heat flux into the body per unit area. */
+    std::string heat_flux = "0";
+  };
+
+  class BoundaryParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    BoundaryParameters(const unsigned int              dimension,
+                       const std::vector<std::string> &boundary_names);
+
+    std::vector<std::string>                           boundary_names;
+    std::map<std::string, BoundaryConditionParameters> boundaries;
+  };
+
+
+  class TimeParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    TimeParameters();
+
+    /** "quasi-static" or "newmark" (elastodynamics). */
+    std::string scheme    = "quasi-static";
+    double      end_time  = 0.;
+    double      time_step = 1.;
+    /** β = 1/4, γ = 1/2: the trapezoidal rule, energy conserving. */
+    double newmark_beta  = 0.25;
+    double newmark_gamma = 0.5;
+  };
+
+
+  class HeatParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    HeatParameters();
+
+    bool        enabled   = false;
+    bool        transient = true;
+    double      theta     = 0.5;
+    std::string initial_temperature = "293.15";
+    double      reference_temperature = 293.15;
+    /** Heat source q per unit mass (the equation has ρ q). */
+    std::string heat_source = "0";
+  };
+
+
+  class LinearSolverParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    LinearSolverParameters();
+
+    double       relative_tolerance    = 1e-10;
+    unsigned int maximum_iterations    = 2000;
+    double       aggregation_threshold = 1e-4;
+  };
+
+
+  class OutputParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    OutputParameters();
+
+    std::string  directory = ".";
+    std::string  base_name = "solid";
+    /** Write every this many time steps (step 0 included); 0 writes nothing. */
+    unsigned int interval = 1;
+  };
+
+
+  /**
+   * All sections. Not copyable or movable: the ParameterAcceptor machinery
+   * holds the addresses of the members.
+   */
+  struct SolidParameters
+  {
+    SolidParameters(const unsigned int              dimension,
+                    const std::vector<std::string> &body_names,
+                    const std::vector<std::string> &boundary_names);
+    SolidParameters(const SolidParameters &) = delete;
+    SolidParameters &
+    operator=(const SolidParameters &) = delete;
+
+    /** The file the values came from, for error messages. */
+    std::string file_name = "(defaults)";
+
+    MeshParameters         mesh;
+    MaterialParameters     materials;
+    BoundaryParameters     boundary_conditions;
+    TimeParameters         time;
+    HeatParameters         heat;
+    LinearSolverParameters linear_solver;
+    OutputParameters       output;
+  };
+
+  /**
+   * Read a .prm file (on every rank). Throws InputError naming the file and
+   * the entry for an unknown entry, a value that does not fit its pattern or
+   * a file that cannot be opened.
+   */
+  std::unique_ptr<SolidParameters>
+  read_parameters(const std::string &file_name);
+
+  /** Write the documented defaults (2D, one body, no boundary conditions). */
+  void
+  write_default_parameters(const std::string &file_name);
+} // namespace fsci::solid
+
+#endif

@@ -1,0 +1,383 @@
+#include "solid_dealii/solid_model.h"
+
+#include "solid_dealii/gmsh_physical_names.h"
+#include "solid_dealii/input_error.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.templates.h>
+#include <deal.II/base/numbers.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace fsci::solid
+{
+  using namespace dealii;
+
+  namespace
+  {
+    std::string
+    message_of(const ExceptionBase &exception)
+    {
+      std::ostringstream info;
+      exception.print_info(info);
+      return info.str();
+    }
+
+    template <typename Map>
+    std::string
+    list_of_names(const Map &names)
+    {
+      if (names.empty())
+        return "(none)";
+      std::string list;
+      for (const auto &entry : names)
+        list += (list.empty() ? "" : ", ") + entry.first;
+      return list;
+    }
+
+    /**
+     * A muparser function of x, y (, z) and t with n_components components
+     * separated by ';'. Parsed and evaluated once here because deal.II
+     * parses lazily, at the first evaluation, deep inside the assembly.
+     */
+    template <int dim>
+    std::unique_ptr<FunctionParser<dim>>
+    make_function(const std::string  &expression,
+                  const unsigned int  n_components,
+                  const std::string  &entry,
+                  const std::string  &file_name)
+    {
+      const std::vector<std::string> components =
+        Utilities::split_string_list(expression, ';');
+      const auto fail = [&](const std::string &why) {
+        throw InputError("parameter file '" + file_name + "', entry '" +
+                         entry + "' = '" + expression + "': " + why);
+      };
+      if (components.size() != n_components)
+        fail("expected " + std::to_string(n_components) +
+             " expression(s) separated by ';', found " +
+             std::to_string(components.size()));
+
+      const std::string variables = dim == 2 ? "x,y,t" : "x,y,z,t";
+      auto function = std::make_unique<FunctionParser<dim>>(n_components);
+      try
+        {
+          function->initialize(variables,
+                               components,
+                               {{"pi", numbers::PI}},
+                               /*time_dependent=*/true);
+          Vector<double> values(n_components);
+          function->vector_value(Point<dim>(), values);
+        }
+      catch (const ExceptionBase &exception)
+        {
+          fail(message_of(exception));
+        }
+      return function;
+    }
+  } // namespace
+
+
+  template <int dim>
+  SolidModel<dim>::SolidModel(const SolidParameters &parameters,
+                              MPI_Comm               communicator)
+    : communicator(communicator)
+    , triangulation(communicator)
+    , parameters(parameters)
+  {
+    if (parameters.mesh.dimension != dim)
+      throw InputError("parameter file '" + parameters.file_name +
+                       "': Mesh/Dimension is " +
+                       std::to_string(parameters.mesh.dimension) +
+                       " but the solver runs in " + std::to_string(dim) + "D");
+    if (parameters.time.end_time > 0. && !(parameters.time.time_step > 0.))
+      throw InputError("parameter file '" + parameters.file_name +
+                       "', entry 'Time/Time step': must be > 0 when "
+                       "Time/End time > 0");
+    if (parameters.time.scheme == "newmark" &&
+        !(parameters.time.newmark_beta > 0.))
+      throw InputError("parameter file '" + parameters.file_name +
+                       "', entry 'Time/Newmark beta': must be > 0 (the "
+                       "scheme is implicit in displacement form)");
+    create_mesh();
+    resolve_bodies();
+    resolve_boundaries();
+    initial_temperature = make_function<dim>(parameters.heat.initial_temperature,
+                                             1,
+                                             "Heat/Initial temperature",
+                                             parameters.file_name);
+    heat_source = make_function<dim>(parameters.heat.heat_source,
+                                     1,
+                                     "Heat/Heat source",
+                                     parameters.file_name);
+    set_time(0.);
+  }
+
+
+  template <int dim>
+  void
+  SolidModel<dim>::create_mesh()
+  {
+    const MeshParameters &mesh      = parameters.mesh;
+    const std::string    &file_name = parameters.file_name;
+    if (mesh.source == "rectangle")
+      {
+        const auto check_size = [&](const std::size_t size,
+                                    const std::string &entry) {
+          if (size != dim)
+            throw InputError("parameter file '" + file_name + "', entry 'Mesh/" +
+                             entry + "': expected " + std::to_string(dim) +
+                             " values, found " + std::to_string(size));
+        };
+        check_size(mesh.lower_corner.size(), "Lower corner");
+        check_size(mesh.upper_corner.size(), "Upper corner");
+        check_size(mesh.subdivisions.size(), "Subdivisions");
+        Point<dim> lower, upper;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lower[d] = mesh.lower_corner[d];
+            upper[d] = mesh.upper_corner[d];
+            if (!(upper[d] > lower[d]))
+              throw InputError("parameter file '" + file_name +
+                               "': Mesh/Upper corner must exceed Mesh/Lower "
+                               "corner in every coordinate");
+            if (mesh.subdivisions[d] == 0)
+              throw InputError("parameter file '" + file_name +
+                               "': Mesh/Subdivisions must be positive");
+          }
+        // colorize = true numbers the faces 2 d (lower) and 2 d + 1 (upper).
+        GridGenerator::subdivided_hyper_rectangle(
+          triangulation, mesh.subdivisions, lower, upper, true);
+        // colorize also numbers the cells by position; the box is one body.
+        for (const auto &cell : triangulation.active_cell_iterators())
+          cell->set_material_id(0);
+        mesh_body_ids["solid"] = 0;
+        const std::vector<std::string> axes = {"x", "y", "z"};
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            mesh_boundary_ids[axes[d] + "_min"] = 2 * d;
+            mesh_boundary_ids[axes[d] + "_max"] = 2 * d + 1;
+          }
+      }
+    else
+      {
+        const std::vector<PhysicalGroup> groups =
+          read_gmsh_physical_names(mesh.gmsh_file);
+        std::ifstream input(mesh.gmsh_file);
+        GridIn<dim>   grid_in;
+        grid_in.attach_triangulation(triangulation);
+        try
+          {
+            grid_in.read_msh(input);
+          }
+        catch (const ExceptionBase &exception)
+          {
+            throw InputError("gmsh mesh file '" + mesh.gmsh_file +
+                             "': " + message_of(exception));
+          }
+        for (const PhysicalGroup &group : groups)
+          {
+            if (group.tag < 0 ||
+                static_cast<unsigned int>(group.tag) >=
+                  numbers::internal_face_boundary_id)
+              throw InputError("gmsh mesh file '" + mesh.gmsh_file +
+                               "': physical group '" + group.name +
+                               "' has the tag " + std::to_string(group.tag) +
+                               ", outside [0, " +
+                               std::to_string(
+                                 numbers::internal_face_boundary_id) +
+                               ")");
+            if (group.dimension == dim)
+              mesh_body_ids[group.name] = group.tag;
+            else if (group.dimension == dim - 1)
+              mesh_boundary_ids[group.name] = group.tag;
+          }
+      }
+    triangulation.refine_global(mesh.global_refinements);
+  }
+
+
+  template <int dim>
+  void
+  SolidModel<dim>::resolve_bodies()
+  {
+    const std::string &file_name = parameters.file_name;
+    const std::string  mesh_name = parameters.mesh.source == "gmsh" ?
+                                    "'" + parameters.mesh.gmsh_file + "'" :
+                                    "(built-in rectangle)";
+    for (const std::string &name : parameters.materials.body_names)
+      {
+        const auto id = mesh_body_ids.find(name);
+        if (id == mesh_body_ids.end())
+          throw InputError("parameter file '" + file_name +
+                           "', Materials/Bodies: the body '" + name +
+                           "' is not a physical group of dimension " +
+                           std::to_string(dim) + " of the mesh " + mesh_name +
+                           "; the mesh has: " + list_of_names(mesh_body_ids));
+        const BodyParameters &body    = parameters.materials.bodies.at(name);
+        const std::string     section = "Materials/" + name + "/";
+        const auto            require = [&](const bool         condition,
+                                 const std::string &entry,
+                                 const std::string &rule) {
+          if (!condition)
+            throw InputError("parameter file '" + file_name + "', entry '" +
+                             section + entry + "': " + rule);
+        };
+        require(body.youngs_modulus > 0., "Young's modulus", "must be > 0");
+        require(body.poisson_ratio > -1. && body.poisson_ratio < 0.5,
+                "Poisson's ratio",
+                "must lie in (-1, 0.5) for a compressible material");
+        require(body.density > 0., "Density", "must be > 0");
+        if (parameters.heat.enabled)
+          {
+            require(body.thermal_conductivity > 0.,
+                    "Thermal conductivity",
+                    "must be > 0 with Heat/Enabled = true");
+            require(body.specific_heat_capacity > 0.,
+                    "Specific heat capacity",
+                    "must be > 0 with Heat/Enabled = true");
+          }
+        bodies.emplace(
+          id->second,
+          Body<dim>{name,
+                    ThermoElasticMaterial<dim>(
+                      body.youngs_modulus,
+                      body.poisson_ratio,
+                      body.thermal_expansion_coefficient,
+                      parameters.heat.reference_temperature),
+                    body.density,
+                    body.thermal_conductivity,
+                    body.specific_heat_capacity,
+                    make_function<dim>(body.body_force,
+                                       dim,
+                                       section + "Body force",
+                                       file_name)});
+      }
+
+    std::set<types::material_id> local_ids;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        local_ids.insert(cell->material_id());
+    const std::vector<types::material_id> mesh_ids =
+      Utilities::MPI::compute_set_union(
+        std::vector<types::material_id>(local_ids.begin(), local_ids.end()),
+        communicator);
+    for (const types::material_id id : mesh_ids)
+      if (bodies.find(id) == bodies.end())
+        {
+          std::string name = "an unnamed physical group";
+          for (const auto &entry : mesh_body_ids)
+            if (entry.second == id)
+              name = "'" + entry.first + "'";
+          throw InputError("parameter file '" + file_name +
+                           "', Materials/Bodies: the mesh " + mesh_name +
+                           " has cells of " + name + " (tag " +
+                           std::to_string(id) +
+                           ") but the file gives no material for it");
+        }
+  }
+
+
+  template <int dim>
+  void
+  SolidModel<dim>::resolve_boundaries()
+  {
+    const std::string &file_name = parameters.file_name;
+    for (const std::string &name : parameters.boundary_conditions.boundary_names)
+      {
+        const auto id = mesh_boundary_ids.find(name);
+        if (id == mesh_boundary_ids.end())
+          throw InputError(
+            "parameter file '" + file_name +
+            "', Boundary conditions/Boundaries: the boundary '" + name +
+            "' is not a physical group of dimension " +
+            std::to_string(dim - 1) + " of the mesh; the mesh has: " +
+            list_of_names(mesh_boundary_ids));
+        const BoundaryConditionParameters &condition =
+          parameters.boundary_conditions.boundaries.at(name);
+        const std::string section = "Boundary conditions/" + name + "/";
+
+        Boundary<dim> boundary;
+        boundary.name = name;
+        boundary.id   = id->second;
+        const std::map<std::string, MechanicalCondition> mechanical = {
+          {"free", MechanicalCondition::free},
+          {"displacement", MechanicalCondition::displacement},
+          {"traction", MechanicalCondition::traction},
+          {"pressure", MechanicalCondition::pressure}};
+        boundary.mechanical = mechanical.at(condition.mechanical_type);
+        const std::map<std::string, ThermalCondition> thermal = {
+          {"insulated", ThermalCondition::insulated},
+          {"temperature", ThermalCondition::temperature},
+          {"heat flux", ThermalCondition::heat_flux}};
+        boundary.thermal = thermal.at(condition.thermal_type);
+
+        std::vector<bool> constrained(dim, false);
+        for (const std::string &component : condition.constrained_components)
+          constrained[component == "x" ? 0 : (component == "y" ? 1 : 2)] =
+            true;
+        boundary.constrained_components = ComponentMask(constrained);
+
+        boundary.displacement = make_function<dim>(condition.displacement,
+                                                   dim,
+                                                   section + "Displacement",
+                                                   file_name);
+        boundary.traction     = make_function<dim>(condition.traction,
+                                               dim,
+                                               section + "Traction",
+                                               file_name);
+        boundary.pressure     = make_function<dim>(condition.pressure,
+                                               1,
+                                               section + "Pressure",
+                                               file_name);
+        boundary.temperature  = make_function<dim>(condition.temperature,
+                                                  1,
+                                                  section + "Temperature",
+                                                  file_name);
+        boundary.heat_flux    = make_function<dim>(condition.heat_flux,
+                                                1,
+                                                section + "Heat flux",
+                                                file_name);
+        boundary_list.push_back(std::move(boundary));
+      }
+  }
+
+
+  template <int dim>
+  void
+  SolidModel<dim>::set_time(const double time)
+  {
+    current_time = time;
+    for (auto &entry : bodies)
+      entry.second.body_force->set_time(time);
+    for (Boundary<dim> &boundary : boundary_list)
+      for (FunctionParser<dim> *function : {boundary.displacement.get(),
+                                            boundary.traction.get(),
+                                            boundary.pressure.get(),
+                                            boundary.temperature.get(),
+                                            boundary.heat_flux.get()})
+        function->set_time(time);
+    initial_temperature->set_time(0.);
+    heat_source->set_time(time);
+  }
+
+
+  template <int dim>
+  const Body<dim> &
+  SolidModel<dim>::body(const types::material_id material_id) const
+  {
+    return bodies.at(material_id);
+  }
+
+
+  template class SolidModel<2>;
+  template class SolidModel<3>;
+} // namespace fsci::solid

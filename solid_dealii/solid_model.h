@@ -1,0 +1,122 @@
+#ifndef FSCI_SOLID_SOLID_MODEL_H
+#define FSCI_SOLID_SOLID_MODEL_H
+
+#include "solid_dealii/parameters.h"
+#include "solid_dealii/thermo_elastic_material.h"
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/mpi.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <deal.II/fe/component_mask.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fsci::solid
+{
+  /** A body of the mesh with its material, resolved from the parameters. */
+  template <int dim>
+  struct Body
+  {
+    std::string                               name;
+    ThermoElasticMaterial<dim>                material;
+    double                                    density;
+    double                                    thermal_conductivity;
+    double                                    specific_heat_capacity;
+    std::unique_ptr<dealii::FunctionParser<dim>> body_force;
+  };
+
+  enum class MechanicalCondition
+  {
+    free,
+    displacement,
+    traction,
+    pressure
+  };
+
+  enum class ThermalCondition
+  {
+    insulated,
+    temperature,
+    heat_flux
+  };
+
+  /** A boundary of the mesh with its conditions, resolved to a boundary id. */
+  template <int dim>
+  struct Boundary
+  {
+    std::string                                  name;
+    dealii::types::boundary_id                   id;
+    MechanicalCondition                          mechanical;
+    dealii::ComponentMask                        constrained_components;
+    std::unique_ptr<dealii::FunctionParser<dim>> displacement;
+    std::unique_ptr<dealii::FunctionParser<dim>> traction;
+    std::unique_ptr<dealii::FunctionParser<dim>> pressure;
+    ThermalCondition                             thermal;
+    std::unique_ptr<dealii::FunctionParser<dim>> temperature;
+    std::unique_ptr<dealii::FunctionParser<dim>> heat_flux;
+  };
+
+  /**
+   * The mesh, the bodies and the boundaries of one run, with every name of
+   * the parameter file resolved against the mesh and every expression parsed
+   * and checked: all bad input is reported here, before anything is
+   * assembled. The expressions are evaluated at the model time (set_time()).
+   */
+  template <int dim>
+  class SolidModel
+  {
+  public:
+    SolidModel(const SolidParameters &parameters, MPI_Comm communicator);
+
+    /** Set the time of every boundary, body-force and heat-source function. */
+    void
+    set_time(const double time);
+
+    double
+    time() const
+    {
+      return current_time;
+    }
+
+    /** The body of a cell's material id (checked to exist in the constructor). */
+    const Body<dim> &
+    body(const dealii::types::material_id material_id) const;
+
+    const std::vector<Boundary<dim>> &
+    boundaries() const
+    {
+      return boundary_list;
+    }
+
+    MPI_Comm                                  communicator;
+    dealii::parallel::distributed::Triangulation<dim> triangulation;
+    const SolidParameters                    &parameters;
+    std::unique_ptr<dealii::FunctionParser<dim>> initial_temperature;
+    std::unique_ptr<dealii::FunctionParser<dim>> heat_source;
+
+  private:
+    void
+    create_mesh();
+
+    void
+    resolve_bodies();
+
+    void
+    resolve_boundaries();
+
+    /** Physical names of the mesh: bodies (dimension dim), boundaries (dim-1). */
+    std::map<std::string, dealii::types::material_id> mesh_body_ids;
+    std::map<std::string, dealii::types::boundary_id> mesh_boundary_ids;
+
+    std::map<dealii::types::material_id, Body<dim>> bodies;
+    std::vector<Boundary<dim>>                      boundary_list;
+    double                                          current_time = 0.;
+  };
+} // namespace fsci::solid
+
+#endif
