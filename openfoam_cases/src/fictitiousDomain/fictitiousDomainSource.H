@@ -1,0 +1,150 @@
+/*---------------------------------------------------------------------------*\
+    fsci: the fictitious-domain momentum source.
+
+Class
+    Foam::fv::fictitiousDomainSource
+
+Description
+    Enforces u = u_s on the fluid cells covered by an immersed body given as
+    a gmsh mesh, with a distributed Lagrange multiplier lambda updated
+    augmented-Lagrangian style (Uzawa) once per PIMPLE outer iteration, so
+    that the constraint holds at convergence and not only up to a penalty.
+    The covered fraction chi and the projected body velocity u_s come from
+    transfer_lib's exact L2 projection (fsci::fluid::FictitiousDomainBody
+    holds the logic and documents the equations and the penalty scaling).
+
+    Kinematic form (pimpleFoam: the momentum equation divided by rho): the
+    source on the right-hand side of UEqn == fvOptions(U) is
+        S = -chi lambda - r chi (U - u_s)
+    added as the implicit part -fvm::Sp(r chi, U) (which strengthens the
+    diagonal) and the explicit part r chi u_s - chi lambda, with the penalty
+        r = penaltyFactor (1/deltaT + nu/h^2),  h = cell size.
+    At the start of every outer iteration (each call of addSup) the
+    multiplier takes the Uzawa step lambda += r (U - u_s) with the velocity of
+    the last solve, so lambda then holds the whole force of that solve.
+
+    Written:
+    - volFields <name>:chi (covered fraction) and <name>:forceDensity
+      (chi lambda, the force per volume that the fluid exerts on the body,
+      divided by rho) at the write times;
+    - postProcessing/<name>/<startTime>/force.csv: per time step the total
+      force on the body rho sum(chi lambda V), the torque
+      rho sum(chi V (x - x_0) x lambda) about the body's rotation centre x_0
+      (moving with its translation; in 2D about the z axis through it) and
+      the largest |U - u_s| over the covered cells (the constraint residual). The row of a time step is
+      written at the start of the next one, when the multiplier update has
+      taken that step's solution in, so the last step of a run has no row.
+
+    The body is read once; a moving body is moved at every new time step and
+    chi and u_s are recomputed.
+
+Usage
+    In system/fvOptions, with libs ("libfictitiousDomain.so") in
+    system/controlDict:
+    \verbatim
+    walls
+    {
+        type            fictitiousDomainSource;
+        fields          (U);                // optional, default (U)
+        bodyMesh        "constant/walls.msh";   // relative to the case
+        physicalGroup   1;                  // optional: only this group
+        penaltyFactor   1;                  // optional, default 1
+        rho             1000;               // optional, default 1: force
+                                            // in the CSV is rho times the
+                                            // kinematic one
+        motion                              // optional, default fixed
+        {
+            velocity        (0 0 0);        // m/s
+            rotationCentre  (0 0 0);        // at t = 0
+            angularVelocity (0 0 0);        // rad/s, 2D: z only
+        }
+    }
+    \endverbatim
+    The viscosity nu of the penalty is read from constant/transportProperties.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fictitiousDomainSource_H
+#define fictitiousDomainSource_H
+
+#include "fvOption.H"
+#include "volFields.H"
+#include "OFstream.H"
+#include "autoPtr.H"
+
+#include "fictitious_domain_body.hpp"
+
+#include <memory>
+
+namespace Foam
+{
+namespace fv
+{
+
+class fictitiousDomainSource
+:
+    public option
+{
+    // Read from the dictionary.
+    fileName bodyMeshFile_;
+    // Physical group of the body's cells in the gmsh file, -1 for all cells.
+    label physicalGroup_;
+    scalar penaltyFactor_;
+    scalar rho_;
+    fsci::fluid::RigidMotion motion_;
+
+    // Kinematic viscosity for the penalty's viscous term.
+    scalar viscosity_;
+
+    std::unique_ptr<fsci::fluid::FictitiousDomainBody> body_;
+
+    volScalarField chi_;
+    volVectorField forceDensity_;
+
+    // Time index of the last call of addSup: a new index starts a time step.
+    label lastTimeIndex_;
+
+    autoPtr<OFstream> forceFile_;
+
+    // The fluid cells as transfer_lib polygons (2D, one cell thick with
+    // empty patches normal to z) or polyhedra (3D).
+    fsci::transfer::PolyhedralMesh fluidCells() const;
+
+    // The solver's cell centres, 3 coordinates per cell.
+    std::vector<double> cellCentres() const;
+
+    // Fails unless the body overlaps the fluid somewhere (over all ranks).
+    void checkOverlap(const word& when) const;
+
+    // The Uzawa step with the latest velocity, the force row, and on a new
+    // time step the body's move.
+    void updateMultiplier(const volVectorField& U);
+
+    // chi_ and forceDensity_ from the body's current data.
+    void copyCellData();
+
+public:
+
+    TypeName("fictitiousDomainSource");
+
+    fictitiousDomainSource
+    (
+        const word& sourceName,
+        const word& modelType,
+        const dictionary& dict,
+        const fvMesh& mesh
+    );
+
+    fictitiousDomainSource(const fictitiousDomainSource&) = delete;
+    void operator=(const fictitiousDomainSource&) = delete;
+
+    // Incompressible (kinematic) momentum equation.
+    virtual void addSup(fvMatrix<vector>& eqn, const label fieldi);
+
+    virtual bool read(const dictionary& dict);
+};
+
+} // End namespace fv
+} // End namespace Foam
+
+#endif
