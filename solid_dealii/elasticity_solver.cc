@@ -1,18 +1,14 @@
 #include "solid_dealii/elasticity_solver.h"
 
 #include <deal.II/base/quadrature_lib.h>
-
 #include <deal.II/dofs/dof_tools.h>
-
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
-
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
-
 #include <deal.II/numerics/vector_tools.h>
 
 namespace fsci::solid
@@ -21,17 +17,17 @@ namespace fsci::solid
 
   template <int dim>
   ElasticitySolver<dim>::ElasticitySolver(const SolidModel<dim> &model)
-    : model(model)
-    , fe(FE_Q<dim>(model.parameters.mesh.polynomial_degree), dim)
-    , displacement_dof_handler(model.triangulation)
-  {}
+      : model(model)
+      , fe(FE_Q<dim>(model.parameters.mesh.polynomial_degree), dim)
+      , displacement_dof_handler(model.triangulation)
+  {
+  }
 
 
   template <int dim>
   void
-  ElasticitySolver<dim>::setup(
-    const DoFHandler<dim> &temperature_dof_handler,
-    const VectorType      &temperature)
+  ElasticitySolver<dim>::setup(const DoFHandler<dim> &temperature_dof_handler,
+                               const VectorType      &temperature)
   {
     this->temperature_dof_handler = &temperature_dof_handler;
     this->temperature             = &temperature;
@@ -62,6 +58,26 @@ namespace fsci::solid
 
 
   template <int dim>
+  typename ElasticitySolver<dim>::State
+  ElasticitySolver<dim>::state() const
+  {
+    return {owned_displacement, owned_velocity, owned_acceleration};
+  }
+
+
+  template <int dim>
+  void
+  ElasticitySolver<dim>::restore_state(const State &state)
+  {
+    owned_displacement   = state.displacement;
+    owned_velocity       = state.velocity;
+    owned_acceleration   = state.acceleration;
+    ghosted_displacement = owned_displacement;
+    ghosted_velocity     = owned_velocity;
+  }
+
+
+  template <int dim>
   void
   ElasticitySolver<dim>::set_external_nodal_forces(const VectorType &forces)
   {
@@ -80,37 +96,38 @@ namespace fsci::solid
                                             constraints);
     for (const Boundary<dim> &boundary : model.boundaries())
       if (boundary.mechanical == MechanicalCondition::displacement)
-        VectorTools::interpolate_boundary_values(displacement_dof_handler,
-                                                 boundary.id,
-                                                 *boundary.displacement,
-                                                 constraints,
-                                                 boundary.constrained_components);
+        VectorTools::interpolate_boundary_values(
+          displacement_dof_handler,
+          boundary.id,
+          *boundary.displacement,
+          constraints,
+          boundary.constrained_components);
     constraints.close();
 
     system_matrix = 0.;
     system_rhs    = 0.;
 
-    const QGauss<dim>     quadrature(fe.degree + 1);
-    const QGauss<dim - 1> face_quadrature(fe.degree + 1);
-    FEValues<dim>         fe_values(fe,
+    const QGauss<dim>           quadrature(fe.degree + 1);
+    const QGauss<dim - 1>       face_quadrature(fe.degree + 1);
+    FEValues<dim>               fe_values(fe,
                             quadrature,
                             update_values | update_gradients |
                               update_quadrature_points | update_JxW_values);
-    const bool            dynamic = mass_coefficient != 0.;
+    const bool                  dynamic = mass_coefficient != 0.;
     std::vector<Tensor<1, dim>> history_values(quadrature.size());
-    FEValues<dim>         temperature_values(temperature_dof_handler->get_fe(),
+    FEValues<dim>     temperature_values(temperature_dof_handler->get_fe(),
                                      quadrature,
                                      update_values);
-    FEFaceValues<dim>     face_values(fe,
+    FEFaceValues<dim> face_values(fe,
                                   face_quadrature,
                                   update_values | update_quadrature_points |
                                     update_normal_vectors | update_JxW_values);
 
     const FEValuesExtractors::Vector displacements(0);
-    const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
-    const unsigned int n_q_points    = quadrature.size();
-    FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
-    Vector<double>     cell_rhs(dofs_per_cell);
+    const unsigned int               dofs_per_cell = fe.n_dofs_per_cell();
+    const unsigned int               n_q_points    = quadrature.size();
+    FullMatrix<double>               cell_matrix(dofs_per_cell, dofs_per_cell);
+    Vector<double>                   cell_rhs(dofs_per_cell);
     std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
     std::vector<double>                  temperatures(n_q_points);
     std::vector<Vector<double>> body_forces(n_q_points, Vector<double>(dim));
@@ -123,15 +140,15 @@ namespace fsci::solid
         {
           const Body<dim> &body = model.body(cell->material_id());
           const ThermoElasticMaterial<dim> &material = body.material;
-          const double lambda = material.lame_lambda();
-          const double mu     = material.shear_modulus();
+          const double                      lambda   = material.lame_lambda();
+          const double                      mu       = material.shear_modulus();
 
           fe_values.reinit(cell);
-          const typename DoFHandler<dim>::active_cell_iterator
-            temperature_cell(&model.triangulation,
-                             cell->level(),
-                             cell->index(),
-                             temperature_dof_handler);
+          const typename DoFHandler<dim>::active_cell_iterator temperature_cell(
+            &model.triangulation,
+            cell->level(),
+            cell->index(),
+            temperature_dof_handler);
           temperature_values.reinit(temperature_cell);
           temperature_values.get_function_values(*temperature, temperatures);
           body.body_force->vector_value_list(fe_values.get_quadrature_points(),
@@ -148,7 +165,8 @@ namespace fsci::solid
               const double JxW = fe_values.JxW(q);
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 {
-                  strains[i] = fe_values[displacements].symmetric_gradient(i, q);
+                  strains[i] =
+                    fe_values[displacements].symmetric_gradient(i, q);
                   divergences[i] = trace(strains[i]);
                 }
               const double thermal_stress =
@@ -189,7 +207,8 @@ namespace fsci::solid
                     for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                       {
                         const Point<dim> &x = face_values.quadrature_point(q);
-                        if (boundary.mechanical == MechanicalCondition::traction)
+                        if (boundary.mechanical ==
+                            MechanicalCondition::traction)
                           boundary.traction->vector_value(x, traction);
                         else
                           {
@@ -280,7 +299,7 @@ namespace fsci::solid
   ElasticitySolver<dim>::solve_linear_system()
   {
     const LinearSolverParameters &settings = model.parameters.linear_solver;
-    const double rhs_norm = system_rhs.l2_norm();
+    const double                  rhs_norm = system_rhs.l2_norm();
     if (rhs_norm == 0.)
       {
         // Nothing loads the body and nothing is prescribed: u = 0 exactly,
@@ -305,11 +324,13 @@ namespace fsci::solid
         TrilinosWrappers::PreconditionAMG preconditioner;
         preconditioner.initialize(system_matrix, amg_data);
 
-        SolverControl control(settings.maximum_iterations,
+        SolverControl        control(settings.maximum_iterations,
                               settings.relative_tolerance * rhs_norm);
         SolverCG<VectorType> solver(control);
         constraints.set_zero(owned_displacement);
-        solver.solve(system_matrix, owned_displacement, system_rhs,
+        solver.solve(system_matrix,
+                     owned_displacement,
+                     system_rhs,
                      preconditioner);
         iterations = control.last_step();
       }
@@ -324,7 +345,9 @@ namespace fsci::solid
   ElasticitySolver<dim>::for_each_stress(const Visitor &visitor) const
   {
     const QGauss<dim> quadrature(fe.degree + 1);
-    FEValues<dim>     fe_values(fe, quadrature, update_gradients | update_JxW_values);
+    FEValues<dim>     fe_values(fe,
+                            quadrature,
+                            update_gradients | update_JxW_values);
     FEValues<dim>     temperature_values(temperature_dof_handler->get_fe(),
                                      quadrature,
                                      update_values);
@@ -340,17 +363,19 @@ namespace fsci::solid
           fe_values.reinit(cell);
           fe_values[displacements].get_function_symmetric_gradients(
             ghosted_displacement, strains);
-          const typename DoFHandler<dim>::active_cell_iterator
-            temperature_cell(&model.triangulation,
-                             cell->level(),
-                             cell->index(),
-                             temperature_dof_handler);
+          const typename DoFHandler<dim>::active_cell_iterator temperature_cell(
+            &model.triangulation,
+            cell->level(),
+            cell->index(),
+            temperature_dof_handler);
           temperature_values.reinit(temperature_cell);
           temperature_values.get_function_values(*temperature, temperatures);
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             visitor(cell,
                     material.stress(strains[q], temperatures[q]),
                     material.von_mises_stress(strains[q], temperatures[q]),
+                    material.elastic_energy_density(strains[q],
+                                                    temperatures[q]),
                     fe_values.JxW(q));
         }
   }
@@ -369,7 +394,8 @@ namespace fsci::solid
     for_each_stress([&](const auto                    &cell,
                         const SymmetricTensor<2, dim> &stress,
                         const double                   von_mises,
-                        const double                   JxW) {
+                        const double,
+                        const double JxW) {
       const unsigned int index = cell->active_cell_index();
       mean_stress[index] += stress * JxW;
       mean_von_mises[index] += von_mises * JxW;
@@ -393,6 +419,7 @@ namespace fsci::solid
     double deviation = 0.;
     for_each_stress([&](const auto                    &cell,
                         const SymmetricTensor<2, dim> &stress,
+                        const double,
                         const double,
                         const double) {
       if (body_id != numbers::invalid_material_id &&
@@ -427,8 +454,8 @@ namespace fsci::solid
     const types::boundary_id boundary_id,
     const unsigned int       component) const
   {
-    const QGauss<dim - 1> face_quadrature(fe.degree + 1);
-    FEFaceValues<dim>     face_values(fe,
+    const QGauss<dim - 1>            face_quadrature(fe.degree + 1);
+    FEFaceValues<dim>                face_values(fe,
                                   face_quadrature,
                                   update_values | update_JxW_values);
     const FEValuesExtractors::Scalar extractor(component);
@@ -452,6 +479,44 @@ namespace fsci::solid
     integral = Utilities::MPI::sum(integral, model.communicator);
     area     = Utilities::MPI::sum(area, model.communicator);
     return integral / area;
+  }
+
+
+  template <int dim>
+  double
+  ElasticitySolver<dim>::elastic_energy() const
+  {
+    double energy = 0.;
+    for_each_stress([&](const auto &,
+                        const SymmetricTensor<2, dim> &,
+                        const double,
+                        const double energy_density,
+                        const double JxW) { energy += energy_density * JxW; });
+    return Utilities::MPI::sum(energy, model.communicator);
+  }
+
+
+  template <int dim>
+  double
+  ElasticitySolver<dim>::kinetic_energy() const
+  {
+    // The assembly's quadrature: this is vᵀ M v / 2 with its mass matrix.
+    const QGauss<dim> quadrature(fe.degree + 1);
+    FEValues<dim> fe_values(fe, quadrature, update_values | update_JxW_values);
+    const FEValuesExtractors::Vector velocities(0);
+    std::vector<Tensor<1, dim>>      values(quadrature.size());
+    double                           energy = 0.;
+    for (const auto &cell : displacement_dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const double density = model.body(cell->material_id()).density;
+          fe_values.reinit(cell);
+          fe_values[velocities].get_function_values(ghosted_velocity, values);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            energy +=
+              0.5 * density * values[q].norm_square() * fe_values.JxW(q);
+        }
+    return Utilities::MPI::sum(energy, model.communicator);
   }
 
 

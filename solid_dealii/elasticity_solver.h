@@ -7,15 +7,11 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/types.h>
-
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/fe_system.h>
-
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
-
 #include <vector>
 
 namespace fsci::solid
@@ -34,7 +30,22 @@ namespace fsci::solid
   public:
     using VectorType = dealii::TrilinosWrappers::MPI::Vector;
 
+    /** uⁿ, vⁿ, aⁿ: what a time step starts from. */
+    struct State
+    {
+      VectorType displacement;
+      VectorType velocity;
+      VectorType acceleration;
+    };
+
     explicit ElasticitySolver(const SolidModel<dim> &model);
+
+    State
+    state() const;
+
+    /** Return to a state, e.g. the start of a step iterated again. */
+    void
+    restore_state(const State &state);
 
     /**
      * Distribute the degrees of freedom; the temperature field (which the
@@ -99,7 +110,15 @@ namespace fsci::solid
      */
     double
     boundary_mean_displacement(const dealii::types::boundary_id boundary_id,
-                               const unsigned int               component) const;
+                               const unsigned int component) const;
+
+    /** ∫ ρ |v|² / 2 over the mesh (all ranks). */
+    double
+    kinetic_energy() const;
+
+    /** ∫ of the stored elastic energy density over the mesh (all ranks). */
+    double
+    elastic_energy() const;
 
     /** The displacement on the locally owned degrees of freedom only. */
     const VectorType &
@@ -129,10 +148,9 @@ namespace fsci::solid
      * body if body_id is given.
      */
     double
-    max_stress_deviation(
-      const dealii::SymmetricTensor<2, dim> &expected_stress,
-      const dealii::types::material_id       body_id =
-        dealii::numbers::invalid_material_id) const;
+    max_stress_deviation(const dealii::SymmetricTensor<2, dim> &expected_stress,
+                         const dealii::types::material_id       body_id =
+                           dealii::numbers::invalid_material_id) const;
 
     /** max over the degrees of freedom of |u_h − interpolant of exact|. */
     double
@@ -152,27 +170,30 @@ namespace fsci::solid
     void
     solve_linear_system();
 
-    /** Call visitor(stress, von Mises, JxW) at every quadrature point. */
+    /**
+     * Call visitor(cell, stress, von Mises, elastic energy density, JxW) at
+     * every quadrature point of the locally owned cells.
+     */
     template <typename Visitor>
     void
     for_each_stress(const Visitor &visitor) const;
 
-    const SolidModel<dim>         &model;
-    dealii::FESystem<dim>          fe;
-    dealii::DoFHandler<dim>        displacement_dof_handler;
-    dealii::IndexSet               owned_dofs;
-    dealii::IndexSet               relevant_dofs;
-    dealii::AffineConstraints<double> constraints;
+    const SolidModel<dim>                 &model;
+    dealii::FESystem<dim>                  fe;
+    dealii::DoFHandler<dim>                displacement_dof_handler;
+    dealii::IndexSet                       owned_dofs;
+    dealii::IndexSet                       relevant_dofs;
+    dealii::AffineConstraints<double>      constraints;
     dealii::TrilinosWrappers::SparseMatrix system_matrix;
-    VectorType                     system_rhs;
-    VectorType                     external_forces;
-    VectorType                     owned_displacement;
-    VectorType                     ghosted_displacement;
-    VectorType                     owned_velocity;
-    VectorType                     owned_acceleration;
-    VectorType                     ghosted_velocity;
+    VectorType                             system_rhs;
+    VectorType                             external_forces;
+    VectorType                             owned_displacement;
+    VectorType                             ghosted_displacement;
+    VectorType                             owned_velocity;
+    VectorType                             owned_acceleration;
+    VectorType                             ghosted_velocity;
     /** c0 uⁿ + c1 vⁿ + c2 aⁿ of a Newmark step, ghosted for the assembly. */
-    VectorType                     ghosted_history;
+    VectorType ghosted_history;
 
     const dealii::DoFHandler<dim> *temperature_dof_handler = nullptr;
     const VectorType              *temperature             = nullptr;

@@ -4,7 +4,6 @@
 
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <deal.II/numerics/data_out.h>
-
 #include <filesystem>
 
 namespace fsci::solid
@@ -13,8 +12,9 @@ namespace fsci::solid
 
   template <int dim>
   FieldWriter<dim>::FieldWriter(const SolidModel<dim> &model)
-    : model(model)
-  {}
+      : model(model)
+  {
+  }
 
 
   template <int dim>
@@ -29,11 +29,11 @@ namespace fsci::solid
   template <int dim>
   void
   FieldWriter<dim>::write(
-    const unsigned int                               step,
-    const double                                     time,
-    const ElasticitySolver<dim>                     &elasticity,
+    const unsigned int                                step,
+    const double                                      time,
+    const ElasticitySolver<dim>                      &elasticity,
     const typename ElasticitySolver<dim>::VectorType &velocity,
-    const HeatSolver<dim>                           &heat)
+    const HeatSolver<dim>                            &heat)
   {
     const OutputParameters &output = model.parameters.output;
     if (Utilities::MPI::this_mpi_process(model.communicator) == 0)
@@ -47,7 +47,8 @@ namespace fsci::solid
     MPI_Barrier(model.communicator);
 
     const std::vector<DataComponentInterpretation::DataComponentInterpretation>
-      vector_field(dim, DataComponentInterpretation::component_is_part_of_vector);
+      vector_field(dim,
+                   DataComponentInterpretation::component_is_part_of_vector);
 
     DataOut<dim> data_out;
     data_out.attach_triangulation(model.triangulation);
@@ -68,7 +69,9 @@ namespace fsci::solid
     elasticity.compute_cell_stresses(mean_stress, mean_von_mises);
     const unsigned int n_cells = model.triangulation.n_active_cells();
     Vector<double>     von_mises(mean_von_mises.begin(), mean_von_mises.end());
-    data_out.add_data_vector(von_mises, "von_mises", DataOut<dim>::type_cell_data);
+    data_out.add_data_vector(von_mises,
+                             "von_mises",
+                             DataOut<dim>::type_cell_data);
     const std::vector<std::string> axes = {"x", "y", "z"};
     std::vector<Vector<double>>    stress_components;
     std::vector<std::string>       stress_names;

@@ -5,7 +5,6 @@
 #include "solid_dealii/heat_solver.h"
 
 #include <deal.II/base/data_out_base.h>
-
 #include <string>
 #include <vector>
 
@@ -25,18 +24,18 @@ namespace fsci::solid
     explicit FieldWriter(const SolidModel<dim> &model);
 
     void
-    write(const unsigned int                               step,
-          const double                                     time,
-          const ElasticitySolver<dim>                     &elasticity,
+    write(const unsigned int                                step,
+          const double                                      time,
+          const ElasticitySolver<dim>                      &elasticity,
           const typename ElasticitySolver<dim>::VectorType &velocity,
-          const HeatSolver<dim>                           &heat);
+          const HeatSolver<dim>                            &heat);
 
     /** The XDMF file (inside Output/Directory). */
     std::string
     xdmf_file() const;
 
   private:
-    const SolidModel<dim>  &model;
+    const SolidModel<dim>         &model;
     std::vector<dealii::XDMFEntry> entries;
   };
 } // namespace fsci::solid

@@ -1,17 +1,13 @@
 #include "solid_dealii/heat_solver.h"
 
 #include <deal.II/base/quadrature_lib.h>
-
 #include <deal.II/dofs/dof_tools.h>
-
 #include <deal.II/fe/fe_values.h>
-
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
-
 #include <deal.II/numerics/vector_tools.h>
 
 namespace fsci::solid
@@ -20,10 +16,11 @@ namespace fsci::solid
 
   template <int dim>
   HeatSolver<dim>::HeatSolver(const SolidModel<dim> &model)
-    : model(model)
-    , fe(model.parameters.mesh.polynomial_degree)
-    , temperature_dof_handler(model.triangulation)
-  {}
+      : model(model)
+      , fe(model.parameters.mesh.polynomial_degree)
+      , temperature_dof_handler(model.triangulation)
+  {
+  }
 
 
   template <int dim>
@@ -56,6 +53,15 @@ namespace fsci::solid
                                             constraints);
     constraints.close();
     constraints.distribute(owned_temperature);
+    ghosted_temperature = owned_temperature;
+  }
+
+
+  template <int dim>
+  void
+  HeatSolver<dim>::restore_temperature(const VectorType &temperature)
+  {
+    owned_temperature   = temperature;
     ghosted_temperature = owned_temperature;
   }
 
@@ -108,16 +114,16 @@ namespace fsci::solid
                                   update_values | update_quadrature_points |
                                     update_JxW_values);
 
-    const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
-    const unsigned int n_q_points    = quadrature.size();
-    FullMatrix<double> mass(dofs_per_cell, dofs_per_cell);
-    FullMatrix<double> stiffness(dofs_per_cell, dofs_per_cell);
-    FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
-    Vector<double>     old_load(dofs_per_cell);
-    Vector<double>     new_load(dofs_per_cell);
-    Vector<double>     old_values(dofs_per_cell);
-    Vector<double>     cell_rhs(dofs_per_cell);
-    Vector<double>     product(dofs_per_cell);
+    const unsigned int  dofs_per_cell = fe.n_dofs_per_cell();
+    const unsigned int  n_q_points    = quadrature.size();
+    FullMatrix<double>  mass(dofs_per_cell, dofs_per_cell);
+    FullMatrix<double>  stiffness(dofs_per_cell, dofs_per_cell);
+    FullMatrix<double>  cell_matrix(dofs_per_cell, dofs_per_cell);
+    Vector<double>      old_load(dofs_per_cell);
+    Vector<double>      new_load(dofs_per_cell);
+    Vector<double>      old_values(dofs_per_cell);
+    Vector<double>      cell_rhs(dofs_per_cell);
+    Vector<double>      product(dofs_per_cell);
     std::vector<double> old_source(n_q_points);
     std::vector<double> new_source(n_q_points);
     std::vector<double> old_flux(face_quadrature.size());
@@ -281,7 +287,7 @@ namespace fsci::solid
   double
   HeatSolver<dim>::l2_error(const Function<dim> &exact_temperature) const
   {
-    Vector<float> cell_errors(model.triangulation.n_active_cells());
+    Vector<float>     cell_errors(model.triangulation.n_active_cells());
     const QGauss<dim> quadrature(fe.degree + 2);
     VectorTools::integrate_difference(temperature_dof_handler,
                                       ghosted_temperature,

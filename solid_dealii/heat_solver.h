@@ -5,11 +5,8 @@
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/index_set.h>
-
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/fe_q.h>
-
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -63,6 +60,17 @@ namespace fsci::solid
       return owned_dofs;
     }
 
+    /** Return to a temperature (owned entries), e.g. a step's start. */
+    void
+    restore_temperature(const VectorType &owned_temperature);
+
+    /** The temperature on the locally owned degrees of freedom only. */
+    const VectorType &
+    locally_owned_temperature() const
+    {
+      return owned_temperature;
+    }
+
     /** The temperature with ghost entries. */
     const VectorType &
     temperature() const
@@ -95,18 +103,18 @@ namespace fsci::solid
     void
     solve();
 
-    const SolidModel<dim>            &model;
-    dealii::FE_Q<dim>                 fe;
-    dealii::DoFHandler<dim>           temperature_dof_handler;
-    dealii::IndexSet                  owned_dofs;
-    dealii::IndexSet                  relevant_dofs;
-    dealii::AffineConstraints<double> constraints;
+    const SolidModel<dim>                 &model;
+    dealii::FE_Q<dim>                      fe;
+    dealii::DoFHandler<dim>                temperature_dof_handler;
+    dealii::IndexSet                       owned_dofs;
+    dealii::IndexSet                       relevant_dofs;
+    dealii::AffineConstraints<double>      constraints;
     dealii::TrilinosWrappers::SparseMatrix system_matrix;
-    VectorType                        system_rhs;
-    VectorType                        external_heat;
-    VectorType                        owned_temperature;
-    VectorType                        ghosted_temperature;
-    unsigned int                      iterations = 0;
+    VectorType                             system_rhs;
+    VectorType                             external_heat;
+    VectorType                             owned_temperature;
+    VectorType                             ghosted_temperature;
+    unsigned int                           iterations = 0;
   };
 } // namespace fsci::solid
 

@@ -6,14 +6,13 @@
 #include "solid_dealii/thermo_elastic_problem.h"
 
 #include <deal.II/base/mpi.h>
-
 #include <iostream>
 
 int
 main(int argc, char *argv[])
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const bool is_root =
+  const bool                               is_root =
     dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   const std::string default_file = "fsci-solid-default.prm";
 

@@ -6,7 +6,6 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 #include <deal.II/base/utilities.h>
-
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -36,7 +35,7 @@ namespace fsci::solid
     {
       std::ostringstream info;
       exception.print_info(info);
-      return info.str();
+      return dealii::Utilities::trim(info.str());
     }
 
     void
@@ -48,18 +47,17 @@ namespace fsci::solid
       for (const auto &name : names)
         if (!seen.insert(name).second)
           throw InputError("parameter file '" + file_name + "', entry '" +
-                           entry + "': the name '" + name +
-                           "' appears twice");
+                           entry + "': the name '" + name + "' appears twice");
     }
   } // namespace
 
 
   MeshParameters::MeshParameters(const unsigned int dimension)
-    : ParameterAcceptor("Mesh")
-    , dimension(dimension)
-    , lower_corner(dimension, 0.)
-    , upper_corner(dimension, 1.)
-    , subdivisions(dimension, 1)
+      : ParameterAcceptor("Mesh")
+      , dimension(dimension)
+      , lower_corner(dimension, 0.)
+      , upper_corner(dimension, 1.)
+      , subdivisions(dimension, 1)
   {
     add_parameter("Dimension",
                   this->dimension,
@@ -102,8 +100,8 @@ namespace fsci::solid
   MaterialParameters::MaterialParameters(
     const unsigned int              dimension,
     const std::vector<std::string> &body_names)
-    : ParameterAcceptor("Materials")
-    , body_names(body_names)
+      : ParameterAcceptor("Materials")
+      , body_names(body_names)
   {
     add_parameter("Bodies",
                   this->body_names,
@@ -156,8 +154,8 @@ namespace fsci::solid
   BoundaryParameters::BoundaryParameters(
     const unsigned int              dimension,
     const std::vector<std::string> &boundary_names)
-    : ParameterAcceptor("Boundary conditions")
-    , boundary_names(boundary_names)
+      : ParameterAcceptor("Boundary conditions")
+      , boundary_names(boundary_names)
   {
     add_parameter("Boundaries",
                   this->boundary_names,
@@ -224,7 +222,7 @@ namespace fsci::solid
 
 
   TimeParameters::TimeParameters()
-    : ParameterAcceptor("Time")
+      : ParameterAcceptor("Time")
   {
     add_parameter("Scheme",
                   scheme,
@@ -239,11 +237,8 @@ namespace fsci::solid
                   "after the equilibrium at t = 0.",
                   this->prm,
                   Patterns::Double(0.));
-    add_parameter("Time step",
-                  time_step,
-                  "dt in s.",
-                  this->prm,
-                  Patterns::Double(0.));
+    add_parameter(
+      "Time step", time_step, "dt in s.", this->prm, Patterns::Double(0.));
     add_parameter("Newmark beta",
                   newmark_beta,
                   "beta in (0, 0.5]; 1/4 with gamma = 1/2 conserves energy.",
@@ -258,7 +253,7 @@ namespace fsci::solid
 
 
   HeatParameters::HeatParameters()
-    : ParameterAcceptor("Heat")
+      : ParameterAcceptor("Heat")
   {
     add_parameter("Enabled",
                   enabled,
@@ -286,7 +281,7 @@ namespace fsci::solid
 
 
   LinearSolverParameters::LinearSolverParameters()
-    : ParameterAcceptor("Linear solver")
+      : ParameterAcceptor("Linear solver")
   {
     add_parameter("Relative tolerance",
                   relative_tolerance,
@@ -305,7 +300,7 @@ namespace fsci::solid
 
 
   OutputParameters::OutputParameters()
-    : ParameterAcceptor("Output")
+      : ParameterAcceptor("Output")
   {
     add_parameter("Directory",
                   directory,
@@ -315,6 +310,11 @@ namespace fsci::solid
                   interval,
                   "Write every this many steps (step 0 included); 0 writes "
                   "nothing.");
+    add_parameter("Probes",
+                  probes,
+                  "Named points, 'name: x, y(, z)' separated by ';', whose "
+                  "displacement, velocity and temperature are written at "
+                  "every step to <Base name>_probes.csv; empty: none.");
   }
 
 
@@ -322,10 +322,11 @@ namespace fsci::solid
     const unsigned int              dimension,
     const std::vector<std::string> &body_names,
     const std::vector<std::string> &boundary_names)
-    : mesh(dimension)
-    , materials(dimension, body_names)
-    , boundary_conditions(dimension, boundary_names)
-  {}
+      : mesh(dimension)
+      , materials(dimension, body_names)
+      , boundary_conditions(dimension, boundary_names)
+  {
+  }
 
 
   std::unique_ptr<SolidParameters>
@@ -389,8 +390,8 @@ namespace fsci::solid
     const SolidParameters defaults(2, {"solid"}, {"x_min", "x_max"});
     std::ofstream         file(file_name);
     if (!file)
-      throw InputError("cannot write the default parameter file '" +
-                       file_name + "'");
+      throw InputError("cannot write the default parameter file '" + file_name +
+                       "'");
     ParameterAcceptor::declare_all_parameters();
     // A runnable example rather than bare defaults: the unit square clamped
     // on x = 0 and pulled down on x = 1.

@@ -2,7 +2,6 @@
 #define FSCI_SOLID_PARAMETERS_H
 
 #include <deal.II/base/parameter_acceptor.h>
-
 #include <map>
 #include <memory>
 #include <string>
@@ -114,10 +113,10 @@ namespace fsci::solid
   public:
     HeatParameters();
 
-    bool        enabled   = false;
-    bool        transient = true;
-    double      theta     = 0.5;
-    std::string initial_temperature = "293.15";
+    bool        enabled               = false;
+    bool        transient             = true;
+    double      theta                 = 0.5;
+    std::string initial_temperature   = "293.15";
     double      reference_temperature = 293.15;
     /** Heat source q per unit mass (the equation has ρ q). */
     std::string heat_source = "0";
@@ -140,10 +139,12 @@ namespace fsci::solid
   public:
     OutputParameters();
 
-    std::string  directory = ".";
-    std::string  base_name = "solid";
+    std::string directory = ".";
+    std::string base_name = "solid";
     /** Write every this many time steps (step 0 included); 0 writes nothing. */
     unsigned int interval = 1;
+    /** "name: x, y(, z); name: ..." points recorded at every step. */
+    std::string probes;
   };
 
 

@@ -7,12 +7,9 @@
 #include <deal.II/base/mpi.templates.h>
 #include <deal.II/base/numbers.h>
 #include <deal.II/base/utilities.h>
-
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
-
 #include <deal.II/lac/vector.h>
-
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -28,7 +25,7 @@ namespace fsci::solid
     {
       std::ostringstream info;
       exception.print_info(info);
-      return info.str();
+      return dealii::Utilities::trim(info.str());
     }
 
     template <typename Map>
@@ -50,16 +47,16 @@ namespace fsci::solid
      */
     template <int dim>
     std::unique_ptr<FunctionParser<dim>>
-    make_function(const std::string  &expression,
-                  const unsigned int  n_components,
-                  const std::string  &entry,
-                  const std::string  &file_name)
+    make_function(const std::string &expression,
+                  const unsigned int n_components,
+                  const std::string &entry,
+                  const std::string &file_name)
     {
       const std::vector<std::string> components =
         Utilities::split_string_list(expression, ';');
       const auto fail = [&](const std::string &why) {
-        throw InputError("parameter file '" + file_name + "', entry '" +
-                         entry + "' = '" + expression + "': " + why);
+        throw InputError("parameter file '" + file_name + "', entry '" + entry +
+                         "' = '" + expression + "': " + why);
       };
       if (components.size() != n_components)
         fail("expected " + std::to_string(n_components) +
@@ -89,9 +86,9 @@ namespace fsci::solid
   template <int dim>
   SolidModel<dim>::SolidModel(const SolidParameters &parameters,
                               MPI_Comm               communicator)
-    : communicator(communicator)
-    , triangulation(communicator)
-    , parameters(parameters)
+      : communicator(communicator)
+      , triangulation(communicator)
+      , parameters(parameters)
   {
     if (parameters.mesh.dimension != dim)
       throw InputError("parameter file '" + parameters.file_name +
@@ -110,10 +107,11 @@ namespace fsci::solid
     create_mesh();
     resolve_bodies();
     resolve_boundaries();
-    initial_temperature = make_function<dim>(parameters.heat.initial_temperature,
-                                             1,
-                                             "Heat/Initial temperature",
-                                             parameters.file_name);
+    initial_temperature =
+      make_function<dim>(parameters.heat.initial_temperature,
+                         1,
+                         "Heat/Initial temperature",
+                         parameters.file_name);
     heat_source = make_function<dim>(parameters.heat.heat_source,
                                      1,
                                      "Heat/Heat source",
@@ -130,12 +128,13 @@ namespace fsci::solid
     const std::string    &file_name = parameters.file_name;
     if (mesh.source == "rectangle")
       {
-        const auto check_size = [&](const std::size_t size,
+        const auto check_size = [&](const std::size_t  size,
                                     const std::string &entry) {
           if (size != dim)
-            throw InputError("parameter file '" + file_name + "', entry 'Mesh/" +
-                             entry + "': expected " + std::to_string(dim) +
-                             " values, found " + std::to_string(size));
+            throw InputError("parameter file '" + file_name +
+                             "', entry 'Mesh/" + entry + "': expected " +
+                             std::to_string(dim) + " values, found " +
+                             std::to_string(size));
         };
         check_size(mesh.lower_corner.size(), "Lower corner");
         check_size(mesh.upper_corner.size(), "Upper corner");
@@ -159,7 +158,7 @@ namespace fsci::solid
         // colorize also numbers the cells by position; the box is one body.
         for (const auto &cell : triangulation.active_cell_iterators())
           cell->set_material_id(0);
-        mesh_body_ids["solid"] = 0;
+        mesh_body_ids["solid"]              = 0;
         const std::vector<std::string> axes = {"x", "y", "z"};
         for (unsigned int d = 0; d < dim; ++d)
           {
@@ -185,16 +184,13 @@ namespace fsci::solid
           }
         for (const PhysicalGroup &group : groups)
           {
-            if (group.tag < 0 ||
-                static_cast<unsigned int>(group.tag) >=
-                  numbers::internal_face_boundary_id)
-              throw InputError("gmsh mesh file '" + mesh.gmsh_file +
-                               "': physical group '" + group.name +
-                               "' has the tag " + std::to_string(group.tag) +
-                               ", outside [0, " +
-                               std::to_string(
-                                 numbers::internal_face_boundary_id) +
-                               ")");
+            if (group.tag < 0 || static_cast<unsigned int>(group.tag) >=
+                                   numbers::internal_face_boundary_id)
+              throw InputError(
+                "gmsh mesh file '" + mesh.gmsh_file + "': physical group '" +
+                group.name + "' has the tag " + std::to_string(group.tag) +
+                ", outside [0, " +
+                std::to_string(numbers::internal_face_boundary_id) + ")");
             if (group.dimension == dim)
               mesh_body_ids[group.name] = group.tag;
             else if (group.dimension == dim - 1)
@@ -211,8 +207,8 @@ namespace fsci::solid
   {
     const std::string &file_name = parameters.file_name;
     const std::string  mesh_name = parameters.mesh.source == "gmsh" ?
-                                    "'" + parameters.mesh.gmsh_file + "'" :
-                                    "(built-in rectangle)";
+                                     "'" + parameters.mesh.gmsh_file + "'" :
+                                     "(built-in rectangle)";
     for (const std::string &name : parameters.materials.body_names)
       {
         const auto id = mesh_body_ids.find(name);
@@ -245,21 +241,20 @@ namespace fsci::solid
                     "Specific heat capacity",
                     "must be > 0 with Heat/Enabled = true");
           }
-        bodies.emplace(
-          id->second,
-          Body<dim>{name,
-                    ThermoElasticMaterial<dim>(
-                      body.youngs_modulus,
-                      body.poisson_ratio,
-                      body.thermal_expansion_coefficient,
-                      parameters.heat.reference_temperature),
-                    body.density,
-                    body.thermal_conductivity,
-                    body.specific_heat_capacity,
-                    make_function<dim>(body.body_force,
-                                       dim,
-                                       section + "Body force",
-                                       file_name)});
+        bodies.emplace(id->second,
+                       Body<dim>{name,
+                                 ThermoElasticMaterial<dim>(
+                                   body.youngs_modulus,
+                                   body.poisson_ratio,
+                                   body.thermal_expansion_coefficient,
+                                   parameters.heat.reference_temperature),
+                                 body.density,
+                                 body.thermal_conductivity,
+                                 body.specific_heat_capacity,
+                                 make_function<dim>(body.body_force,
+                                                    dim,
+                                                    section + "Body force",
+                                                    file_name)});
       }
 
     std::set<types::material_id> local_ids;
@@ -277,11 +272,10 @@ namespace fsci::solid
           for (const auto &entry : mesh_body_ids)
             if (entry.second == id)
               name = "'" + entry.first + "'";
-          throw InputError("parameter file '" + file_name +
-                           "', Materials/Bodies: the mesh " + mesh_name +
-                           " has cells of " + name + " (tag " +
-                           std::to_string(id) +
-                           ") but the file gives no material for it");
+          throw InputError(
+            "parameter file '" + file_name + "', Materials/Bodies: the mesh " +
+            mesh_name + " has cells of " + name + " (tag " +
+            std::to_string(id) + ") but the file gives no material for it");
         }
   }
 
@@ -291,7 +285,8 @@ namespace fsci::solid
   SolidModel<dim>::resolve_boundaries()
   {
     const std::string &file_name = parameters.file_name;
-    for (const std::string &name : parameters.boundary_conditions.boundary_names)
+    for (const std::string &name :
+         parameters.boundary_conditions.boundary_names)
       {
         const auto id = mesh_boundary_ids.find(name);
         if (id == mesh_boundary_ids.end())
@@ -299,8 +294,8 @@ namespace fsci::solid
             "parameter file '" + file_name +
             "', Boundary conditions/Boundaries: the boundary '" + name +
             "' is not a physical group of dimension " +
-            std::to_string(dim - 1) + " of the mesh; the mesh has: " +
-            list_of_names(mesh_boundary_ids));
+            std::to_string(dim - 1) +
+            " of the mesh; the mesh has: " + list_of_names(mesh_boundary_ids));
         const BoundaryConditionParameters &condition =
           parameters.boundary_conditions.boundaries.at(name);
         const std::string section = "Boundary conditions/" + name + "/";
@@ -322,8 +317,7 @@ namespace fsci::solid
 
         std::vector<bool> constrained(dim, false);
         for (const std::string &component : condition.constrained_components)
-          constrained[component == "x" ? 0 : (component == "y" ? 1 : 2)] =
-            true;
+          constrained[component == "x" ? 0 : (component == "y" ? 1 : 2)] = true;
         boundary.constrained_components = ComponentMask(constrained);
 
         boundary.displacement = make_function<dim>(condition.displacement,

@@ -6,11 +6,8 @@
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/mpi.h>
-
 #include <deal.II/distributed/tria.h>
-
 #include <deal.II/fe/component_mask.h>
-
 #include <map>
 #include <memory>
 #include <string>
@@ -22,11 +19,11 @@ namespace fsci::solid
   template <int dim>
   struct Body
   {
-    std::string                               name;
-    ThermoElasticMaterial<dim>                material;
-    double                                    density;
-    double                                    thermal_conductivity;
-    double                                    specific_heat_capacity;
+    std::string                                  name;
+    ThermoElasticMaterial<dim>                   material;
+    double                                       density;
+    double                                       thermal_conductivity;
+    double                                       specific_heat_capacity;
     std::unique_ptr<dealii::FunctionParser<dim>> body_force;
   };
 
@@ -83,7 +80,8 @@ namespace fsci::solid
       return current_time;
     }
 
-    /** The body of a cell's material id (checked to exist in the constructor). */
+    /** The body of a cell's material id (checked to exist in the constructor).
+     */
     const Body<dim> &
     body(const dealii::types::material_id material_id) const;
 
@@ -93,11 +91,11 @@ namespace fsci::solid
       return boundary_list;
     }
 
-    MPI_Comm                                  communicator;
+    MPI_Comm                                          communicator;
     dealii::parallel::distributed::Triangulation<dim> triangulation;
-    const SolidParameters                    &parameters;
-    std::unique_ptr<dealii::FunctionParser<dim>> initial_temperature;
-    std::unique_ptr<dealii::FunctionParser<dim>> heat_source;
+    const SolidParameters                            &parameters;
+    std::unique_ptr<dealii::FunctionParser<dim>>      initial_temperature;
+    std::unique_ptr<dealii::FunctionParser<dim>>      heat_source;
 
   private:
     void
@@ -109,7 +107,8 @@ namespace fsci::solid
     void
     resolve_boundaries();
 
-    /** Physical names of the mesh: bodies (dimension dim), boundaries (dim-1). */
+    /** Physical names of the mesh: bodies (dimension dim), boundaries (dim-1).
+     */
     std::map<std::string, dealii::types::material_id> mesh_body_ids;
     std::map<std::string, dealii::types::boundary_id> mesh_boundary_ids;
 

@@ -23,12 +23,13 @@ namespace fsci::solid
                           const double poisson_ratio,
                           const double thermal_expansion_coefficient,
                           const double reference_temperature)
-      : lambda(youngs_modulus * poisson_ratio /
-               ((1. + poisson_ratio) * (1. - 2. * poisson_ratio)))
-      , mu(youngs_modulus / (2. * (1. + poisson_ratio)))
-      , alpha(thermal_expansion_coefficient)
-      , reference_temperature(reference_temperature)
-    {}
+        : lambda(youngs_modulus * poisson_ratio /
+                 ((1. + poisson_ratio) * (1. - 2. * poisson_ratio)))
+        , mu(youngs_modulus / (2. * (1. + poisson_ratio)))
+        , alpha(thermal_expansion_coefficient)
+        , reference_temperature(reference_temperature)
+    {
+    }
 
     double
     lame_lambda() const
@@ -78,7 +79,7 @@ namespace fsci::solid
      */
     double
     out_of_plane_stress(const dealii::SymmetricTensor<2, dim> &strain,
-                        const double                           temperature) const
+                        const double temperature) const
     {
       return lambda * dealii::trace(strain) -
              thermal_stress_per_kelvin() * temperature_offset(temperature);
@@ -98,6 +99,26 @@ namespace fsci::solid
         sigma_3d[2][2] = out_of_plane_stress(strain, temperature);
       const dealii::SymmetricTensor<2, 3> deviator = dealii::deviator(sigma_3d);
       return std::sqrt(1.5 * (deviator * deviator));
+    }
+
+    /**
+     * Stored elastic energy per unit volume, μ ε_e : ε_e + λ/2 (tr ε_e)² of
+     * the 3D elastic strain ε_e = ε − α (T − T*) I (in 2D with ε_zz = 0).
+     */
+    double
+    elastic_energy_density(const dealii::SymmetricTensor<2, dim> &strain,
+                           const double temperature) const
+    {
+      const double thermal_strain = alpha * temperature_offset(temperature);
+      dealii::SymmetricTensor<2, 3> elastic_strain;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = i; j < dim; ++j)
+          elastic_strain[i][j] = strain[i][j];
+      for (unsigned int i = 0; i < 3; ++i)
+        elastic_strain[i][i] -= thermal_strain;
+      const double trace = dealii::trace(elastic_strain);
+      return mu * (elastic_strain * elastic_strain) +
+             0.5 * lambda * trace * trace;
     }
 
   private:

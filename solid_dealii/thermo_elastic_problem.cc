@@ -1,10 +1,8 @@
 #include "solid_dealii/thermo_elastic_problem.h"
 
-#include <deal.II/base/utilities.h>
-
-#include <deal.II/dofs/dof_tools.h>
-
 #include <cmath>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
 
 namespace fsci::solid
 {
@@ -14,22 +12,25 @@ namespace fsci::solid
   ThermoElasticProblem<dim>::ThermoElasticProblem(
     const SolidParameters &parameters,
     MPI_Comm               communicator)
-    : solid_model(parameters, communicator)
-    , heat_solver(solid_model)
-    , elasticity_solver(solid_model)
-    , writer(solid_model)
-    , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
-  {}
+      : solid_model(parameters, communicator)
+      , heat_solver(solid_model)
+      , elasticity_solver(solid_model)
+      , writer(solid_model)
+      , probes(solid_model)
+      , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
+  {
+  }
 
 
   template <int dim>
   void
   ThermoElasticProblem<dim>::write_output(const unsigned int step)
   {
+    probes.record(solid_model.time(), elasticity_solver, velocity, heat_solver);
     const unsigned int interval = solid_model.parameters.output.interval;
     if (interval > 0 && step % interval == 0)
-      writer.write(step, solid_model.time(), elasticity_solver, velocity,
-                   heat_solver);
+      writer.write(
+        step, solid_model.time(), elasticity_solver, velocity, heat_solver);
   }
 
 
@@ -41,15 +42,15 @@ namespace fsci::solid
     heat_solver.setup();
     elasticity_solver.setup(heat_solver.dof_handler(),
                             heat_solver.temperature());
-    pcout << "fsci-solid " << dim << "D: "
-          << solid_model.triangulation.n_global_active_cells() << " cells, "
-          << elasticity_solver.dof_handler().n_dofs()
+    pcout << "fsci-solid " << dim
+          << "D: " << solid_model.triangulation.n_global_active_cells()
+          << " cells, " << elasticity_solver.dof_handler().n_dofs()
           << " displacement and " << heat_solver.dof_handler().n_dofs()
           << " temperature unknowns" << std::endl;
 
-    using VectorType = typename ElasticitySolver<dim>::VectorType;
+    using VectorType            = typename ElasticitySolver<dim>::VectorType;
     const MPI_Comm communicator = solid_model.communicator;
-    IndexSet relevant_dofs;
+    IndexSet       relevant_dofs;
     DoFTools::extract_locally_relevant_dofs(elasticity_solver.dof_handler(),
                                             relevant_dofs);
     velocity.reinit(elasticity_solver.locally_owned_dofs(),
@@ -58,8 +59,9 @@ namespace fsci::solid
 
     solid_model.set_time(0.);
     elasticity_solver.solve();
-    pcout << "step 0, t = 0: elasticity " << elasticity_solver.last_iteration_count()
-          << " CG iterations" << std::endl;
+    pcout << "step 0, t = 0: elasticity "
+          << elasticity_solver.last_iteration_count() << " CG iterations"
+          << std::endl;
     write_output(0);
 
     const bool   dynamic   = parameters.time.scheme == "newmark";
@@ -67,7 +69,7 @@ namespace fsci::solid
     const double time_step = parameters.time.time_step;
     VectorType   previous_displacement(
       elasticity_solver.locally_owned_displacement());
-    VectorType owned_velocity(elasticity_solver.locally_owned_dofs(),
+    VectorType   owned_velocity(elasticity_solver.locally_owned_dofs(),
                               communicator);
     double       time = 0.;
     unsigned int step = 0;

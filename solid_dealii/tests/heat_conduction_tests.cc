@@ -5,11 +5,9 @@
 #include "solid_dealii/solid_model.h"
 #include "solid_dealii/tests/solid_test_support.h"
 
-#include <deal.II/base/function_parser.h>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <deal.II/base/function_parser.h>
+#include <gtest/gtest.h>
 #include <sstream>
 #include <vector>
 
@@ -32,8 +30,8 @@ namespace
   double
   manufactured_l2_error(const unsigned int refinements)
   {
-    const std::string sines = dim == 2 ? "sin(pi*x)*sin(pi*y)" :
-                                         "sin(pi*x)*sin(pi*y)*sin(pi*z)";
+    const std::string sines =
+      dim == 2 ? "sin(pi*x)*sin(pi*y)" : "sin(pi*x)*sin(pi*y)*sin(pi*z)";
     std::ostringstream prm;
     prm << "subsection Mesh\n"
         << "  set Dimension = " << dim << "\n"
@@ -68,14 +66,16 @@ namespace
         << "subsection Linear solver\n"
         << "  set Relative tolerance = 1e-12\n"
         << "end\n";
-    const auto parameters = parameters_from_text(
-      "manufactured_heat_" + std::to_string(dim) + "d.prm", prm.str());
+    const auto parameters =
+      parameters_from_text("manufactured_heat_" + std::to_string(dim) + "d.prm",
+                           prm.str());
     fsci::solid::SolidModel<dim> model(*parameters, MPI_COMM_WORLD);
     fsci::solid::HeatSolver<dim> heat(model);
     heat.setup();
     model.set_time(1.);
     heat.advance(0., 1.);
-    FunctionParser<dim> exact(sines, "pi=3.141592653589793",
+    FunctionParser<dim> exact(sines,
+                              "pi=3.141592653589793",
                               dim == 2 ? "x,y" : "x,y,z");
     return heat.l2_error(exact);
   }
@@ -122,7 +122,7 @@ namespace
   double
   half_space_relative_error(const double theta, const unsigned int n_steps)
   {
-    const double end_time = 0.25;
+    const double       end_time = 0.25;
     std::ostringstream prm;
     prm << "subsection Mesh\n"
         << "  set Dimension = 2\n"

@@ -7,13 +7,11 @@
 #include "solid_dealii/solid_model.h"
 #include "solid_dealii/tests/solid_test_support.h"
 
-#include <deal.II/base/function.h>
-
-#include <gtest/gtest.h>
-
 #include <cstdlib>
+#include <deal.II/base/function.h>
 #include <fstream>
 #include <functional>
+#include <gtest/gtest.h>
 
 namespace
 {
@@ -68,11 +66,12 @@ namespace
   {
     const std::string file = "truncated_names.msh";
     if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-      std::ofstream(file) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
-                          << "$PhysicalNames\n2\n2 1 \"body\"\n$EndPhysicalNames\n";
+      std::ofstream(file)
+        << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+        << "$PhysicalNames\n2\n2 1 \"body\"\n$EndPhysicalNames\n";
     MPI_Barrier(MPI_COMM_WORLD);
-    const std::string message = input_error_of(
-      [&] { fsci::solid::read_gmsh_physical_names(file); });
+    const std::string message =
+      input_error_of([&] { fsci::solid::read_gmsh_physical_names(file); });
     expect_mentions(message, file);
     expect_mentions(message, "line 7");
   }
@@ -122,15 +121,17 @@ namespace
 
   TEST(ParameterFile, MisspelledBodyListsTheGmshBodies)
   {
-    const auto parameters = parameters_from_text(
-      "misspelled_body.prm",
-      "subsection Mesh\n"
-      "  set Source = gmsh\n"
-      "  set Gmsh file = " + test_data("two_blocks.msh") + "\n"
-      "end\n"
-      "subsection Materials\n"
-      "  set Bodies = left_blok, right_block\n"
-      "end\n");
+    const auto parameters =
+      parameters_from_text("misspelled_body.prm",
+                           "subsection Mesh\n"
+                           "  set Source = gmsh\n"
+                           "  set Gmsh file = " +
+                             test_data("two_blocks.msh") +
+                             "\n"
+                             "end\n"
+                             "subsection Materials\n"
+                             "  set Bodies = left_blok, right_block\n"
+                             "end\n");
     const std::string message = input_error_of(
       [&] { fsci::solid::SolidModel<2>(*parameters, MPI_COMM_WORLD); });
     expect_mentions(message, "'left_blok'");
@@ -139,16 +140,17 @@ namespace
 
   TEST(ParameterFile, BodyWithoutMaterialIsNamed)
   {
-    const auto parameters = parameters_from_text(
-      "missing_body.prm",
-      "subsection Mesh\n"
-      "  set Source = gmsh\n"
-      "  set Gmsh file = " + test_data("two_blocks.msh") + "\n"
-      "end\n"
-      "subsection Materials\n"
-      "  set Bodies = left_block\n"
-      "end\n");
-    const std::string message = input_error_of(
+    const auto        parameters = parameters_from_text("missing_body.prm",
+                                                 "subsection Mesh\n"
+                                                        "  set Source = gmsh\n"
+                                                        "  set Gmsh file = " +
+                                                   test_data("two_blocks.msh") +
+                                                   "\n"
+                                                          "end\n"
+                                                          "subsection Materials\n"
+                                                          "  set Bodies = left_block\n"
+                                                          "end\n");
+    const std::string message    = input_error_of(
       [&] { fsci::solid::SolidModel<2>(*parameters, MPI_COMM_WORLD); });
     expect_mentions(message, "'right_block'");
   }
@@ -193,12 +195,15 @@ namespace
   class SeriesDisplacement : public Function<2>
   {
   public:
-    SeriesDisplacement(const double traction, const double e_left, const double e_right)
-      : Function<2>(2)
-      , traction(traction)
-      , e_left(e_left)
-      , e_right(e_right)
-    {}
+    SeriesDisplacement(const double traction,
+                       const double e_left,
+                       const double e_right)
+        : Function<2>(2)
+        , traction(traction)
+        , e_left(e_left)
+        , e_right(e_right)
+    {
+    }
 
     double
     value(const Point<2> &p, const unsigned int component) const override
@@ -216,41 +221,43 @@ namespace
   TEST(GmshMesh, TwoBodiesInSeriesCarryTheirOwnMaterials)
   {
     const double traction = 1e6, e_left = 1e9, e_right = 4e9;
-    const auto   parameters = parameters_from_text(
-      "two_blocks.prm",
-      "subsection Mesh\n"
-      "  set Source = gmsh\n"
-      "  set Gmsh file = " + test_data("two_blocks.msh") + "\n"
-      "end\n"
-      "subsection Materials\n"
-      "  set Bodies = left_block, right_block\n"
-      "  subsection left_block\n"
-      "    set Young's modulus = 1e9\n"
-      "    set Poisson's ratio = 0\n"
-      "  end\n"
-      "  subsection right_block\n"
-      "    set Young's modulus = 4e9\n"
-      "    set Poisson's ratio = 0\n"
-      "  end\n"
-      "end\n"
-      "subsection Boundary conditions\n"
-      "  set Boundaries = left, bottom, right\n"
-      "  subsection left\n"
-      "    set Mechanical type = displacement\n"
-      "    set Constrained components = x\n"
-      "  end\n"
-      "  subsection bottom\n"
-      "    set Mechanical type = displacement\n"
-      "    set Constrained components = y\n"
-      "  end\n"
-      "  subsection right\n"
-      "    set Mechanical type = traction\n"
-      "    set Traction = 1e6; 0\n"
-      "  end\n"
-      "end\n"
-      "subsection Linear solver\n"
-      "  set Relative tolerance = 1e-13\n"
-      "end\n");
+    const auto   parameters =
+      parameters_from_text("two_blocks.prm",
+                           "subsection Mesh\n"
+                           "  set Source = gmsh\n"
+                           "  set Gmsh file = " +
+                             test_data("two_blocks.msh") +
+                             "\n"
+                             "end\n"
+                             "subsection Materials\n"
+                             "  set Bodies = left_block, right_block\n"
+                             "  subsection left_block\n"
+                             "    set Young's modulus = 1e9\n"
+                             "    set Poisson's ratio = 0\n"
+                             "  end\n"
+                             "  subsection right_block\n"
+                             "    set Young's modulus = 4e9\n"
+                             "    set Poisson's ratio = 0\n"
+                             "  end\n"
+                             "end\n"
+                             "subsection Boundary conditions\n"
+                             "  set Boundaries = left, bottom, right\n"
+                             "  subsection left\n"
+                             "    set Mechanical type = displacement\n"
+                             "    set Constrained components = x\n"
+                             "  end\n"
+                             "  subsection bottom\n"
+                             "    set Mechanical type = displacement\n"
+                             "    set Constrained components = y\n"
+                             "  end\n"
+                             "  subsection right\n"
+                             "    set Mechanical type = traction\n"
+                             "    set Traction = 1e6; 0\n"
+                             "  end\n"
+                             "end\n"
+                             "subsection Linear solver\n"
+                             "  set Relative tolerance = 1e-13\n"
+                             "end\n");
     fsci::solid::SolidModel<2>       model(*parameters, MPI_COMM_WORLD);
     fsci::solid::HeatSolver<2>       heat(model);
     fsci::solid::ElasticitySolver<2> elasticity(model);

@@ -2,7 +2,6 @@
 // and only rank 0 prints gtest's report (every rank still runs and asserts,
 // so a failure on any rank fails the process and mpirun).
 #include <deal.II/base/mpi.h>
-
 #include <gtest/gtest.h>
 
 int

@@ -4,7 +4,6 @@
 #include "solid_dealii/parameters.h"
 
 #include <deal.II/base/mpi.h>
-
 #include <fstream>
 #include <memory>
 #include <string>

@@ -6,17 +6,13 @@
 #include "solid_dealii/elasticity_solver.h"
 #include "solid_dealii/heat_solver.h"
 #include "solid_dealii/solid_model.h"
-#include "solid_dealii/thermo_elastic_problem.h"
 #include "solid_dealii/tests/solid_test_support.h"
+#include "solid_dealii/thermo_elastic_problem.h"
 
 #include <deal.II/base/function.h>
-
 #include <deal.II/dofs/dof_tools.h>
-
 #include <deal.II/fe/mapping_q1.h>
-
 #include <gtest/gtest.h>
-
 #include <map>
 #include <sstream>
 
@@ -31,7 +27,7 @@ namespace
   constexpr double reference_temperature = 293.15;
   constexpr double temperature_rise      = 100.;
   constexpr double thermal_strain        = alpha * temperature_rise;
-  constexpr double thermal_stress_scale  =
+  constexpr double thermal_stress_scale =
     youngs_modulus * alpha * temperature_rise;
   constexpr double relative_tolerance = 1e-8;
 
@@ -41,9 +37,10 @@ namespace
   {
   public:
     explicit LinearDisplacement(const Tensor<1, dim> &strains)
-      : Function<dim>(dim)
-      , strains(strains)
-    {}
+        : Function<dim>(dim)
+        , strains(strains)
+    {
+    }
 
     double
     value(const Point<dim> &p, const unsigned int component) const override
@@ -124,11 +121,8 @@ namespace
   {
     const auto parameters = parameters_from_text(
       name + ".prm",
-      block_parameters(dim,
-                       rollers,
-                       reference_temperature + temperature_rise));
-    fsci::solid::ThermoElasticProblem<dim> problem(*parameters,
-                                                   MPI_COMM_WORLD);
+      block_parameters(dim, rollers, reference_temperature + temperature_rise));
+    fsci::solid::ThermoElasticProblem<dim> problem(*parameters, MPI_COMM_WORLD);
     problem.run();
 
     const double stress_error =
@@ -163,7 +157,8 @@ namespace
                   strains);
   }
 
-  TEST(ThermalExpansion, PlaneStrainPlateHeldInXGivesMinusEAlphaDeltaTOverOneMinusNu)
+  TEST(ThermalExpansion,
+       PlaneStrainPlateHeldInXGivesMinusEAlphaDeltaTOverOneMinusNu)
   {
     // u_x = 0 on both x faces, y free: with ε_xx = ε_zz = 0 and σ_yy = 0,
     // σ_xx = σ_zz = −E α ΔT / (1 − ν), ε_yy = (1 + ν) α ΔT / (1 − ν).
@@ -177,7 +172,8 @@ namespace
                   strains);
   }
 
-  TEST(ThermalExpansion, FullyConstrainedPlaneStrainPlateGivesMinusEAlphaDeltaTOverOneMinusTwoNu)
+  TEST(ThermalExpansion,
+       FullyConstrainedPlaneStrainPlateGivesMinusEAlphaDeltaTOverOneMinusTwoNu)
   {
     // Every boundary held in every component: ε = 0, σ = −E α ΔT/(1 − 2ν) I.
     SymmetricTensor<2, 2> stress =
@@ -212,13 +208,15 @@ namespace
     stress[0][0] = -thermal_stress_scale;
     Tensor<1, 3> strains;
     strains[1] = strains[2] = (1. + nu) * thermal_strain;
-    check_case<3>("held_x_bar_3d",
-                  {{"x_min", "x"}, {"x_max", "x"}, {"y_min", "y"}, {"z_min", "z"}},
-                  stress,
-                  strains);
+    check_case<3>(
+      "held_x_bar_3d",
+      {{"x_min", "x"}, {"x_max", "x"}, {"y_min", "y"}, {"z_min", "z"}},
+      stress,
+      strains);
   }
 
-  TEST(ThermalExpansion, BarHeldInTwoDirectionsGivesMinusEAlphaDeltaTOverOneMinusNu)
+  TEST(ThermalExpansion,
+       BarHeldInTwoDirectionsGivesMinusEAlphaDeltaTOverOneMinusNu)
   {
     // u_x = 0 on both x faces and u_y = 0 on both y faces, z free: biaxial
     // σ_xx = σ_yy = −E α ΔT / (1 − ν), ε_zz = (1 + ν) α ΔT / (1 − ν).
@@ -236,7 +234,8 @@ namespace
                   strains);
   }
 
-  TEST(ThermalExpansion, FullyConstrainedBarGivesMinusEAlphaDeltaTOverOneMinusTwoNu)
+  TEST(ThermalExpansion,
+       FullyConstrainedBarGivesMinusEAlphaDeltaTOverOneMinusTwoNu)
   {
     SymmetricTensor<2, 3> stress =
       -thermal_stress_scale / (1. - 2. * nu) * unit_symmetric_tensor<3>();
@@ -245,5 +244,102 @@ namespace
          {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"})
       clamped[face] = "x, y, z";
     check_case<3>("clamped_bar_3d", clamped, stress, Tensor<1, 3>());
+  }
+} // namespace
+
+namespace
+{
+  /** u_x = (1 + ν)/(1 − ν) α c x² / 2, u_y = 0. */
+  class LaterallyHeldBarDisplacement : public Function<2>
+  {
+  public:
+    explicit LaterallyHeldBarDisplacement(const double gradient)
+        : Function<2>(2)
+        , gradient(gradient)
+    {
+    }
+
+    double
+    value(const Point<2> &p, const unsigned int component) const override
+    {
+      return component == 1 ?
+               0. :
+               (1. + nu) / (1. - nu) * alpha * gradient * p[0] * p[0] / 2.;
+    }
+
+  private:
+    const double gradient;
+  };
+
+  TEST(ThermalExpansion, SteadyHeatGradientDrivesTheThermalStrain)
+  {
+    // The staggered path heat → elasticity: T = T* at x = 0 and T* + 100 K
+    // at x = 1 (steady conduction: T linear), the strip held in y on both
+    // y faces and in x at x = 0, free at x = 1. Then σ_xx = 0 and
+    // ε_xx = (1 + ν)/(1 − ν) α (T − T*): u_x is quadratic, which Q2
+    // represents exactly, as it does the linear T.
+    const double gradient = 100.;
+    const auto   parameters =
+      parameters_from_text("heated_strip.prm",
+                           "subsection Mesh\n"
+                           "  set Upper corner = 1, 0.2\n"
+                           "  set Subdivisions = 4, 1\n"
+                           "  set Polynomial degree = 2\n"
+                           "end\n"
+                           "subsection Materials\n"
+                           "  subsection solid\n"
+                           "    set Young's modulus = 200e9\n"
+                           "    set Poisson's ratio = 0.3\n"
+                           "    set Thermal expansion coefficient = 1.2e-5\n"
+                           "  end\n"
+                           "end\n"
+                           "subsection Boundary conditions\n"
+                           "  set Boundaries = x_min, x_max, y_min, y_max\n"
+                           "  subsection x_min\n"
+                           "    set Mechanical type = displacement\n"
+                           "    set Constrained components = x\n"
+                           "    set Thermal type = temperature\n"
+                           "    set Temperature = 293.15\n"
+                           "  end\n"
+                           "  subsection x_max\n"
+                           "    set Thermal type = temperature\n"
+                           "    set Temperature = 393.15\n"
+                           "  end\n"
+                           "  subsection y_min\n"
+                           "    set Mechanical type = displacement\n"
+                           "    set Constrained components = y\n"
+                           "  end\n"
+                           "  subsection y_max\n"
+                           "    set Mechanical type = displacement\n"
+                           "    set Constrained components = y\n"
+                           "  end\n"
+                           "end\n"
+                           "subsection Time\n"
+                           "  set End time = 1\n"
+                           "  set Time step = 1\n"
+                           "end\n"
+                           "subsection Heat\n"
+                           "  set Enabled = true\n"
+                           "  set Transient = false\n"
+                           "  set Reference temperature = 293.15\n"
+                           "end\n"
+                           "subsection Linear solver\n"
+                           "  set Relative tolerance = 1e-13\n"
+                           "end\n"
+                           "subsection Output\n"
+                           "  set Interval = 0\n"
+                           "end\n");
+    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    problem.run();
+    const double end_displacement =
+      (1. + nu) / (1. - nu) * alpha * gradient / 2.;
+    const double displacement_error =
+      problem.elasticity().max_nodal_displacement_deviation(
+        LaterallyHeldBarDisplacement(gradient)) /
+      end_displacement;
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      std::cout << "  [heated strip Q2] relative displacement error "
+                << displacement_error << std::endl;
+    EXPECT_LT(displacement_error, relative_tolerance);
   }
 } // namespace

@@ -1,0 +1,186 @@
+// The coupling interface driven by a fake coupler: every time step is
+// iterated three times with different nodal forces, the last being the
+// consistent nodal loads of a known traction history s(t) on the free end
+// of a clamped strip. Because each iterate restarts from the step's start,
+// the accepted trajectory must equal that of a run with s(t) as a traction
+// boundary condition.
+#include "solid_dealii/elasticity_solver.h"
+#include "solid_dealii/heat_solver.h"
+#include "solid_dealii/solid_coupling.h"
+#include "solid_dealii/solid_model.h"
+#include "solid_dealii/tests/solid_test_support.h"
+
+#include <cmath>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/numbers.h>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <vector>
+
+namespace
+{
+  using namespace dealii;
+  using fsci::solid::testing::parameters_from_text;
+
+  constexpr double       amplitude   = 1e5;
+  constexpr double       load_period = 0.02;
+  constexpr double       time_step   = 5e-4;
+  constexpr unsigned int n_steps     = 60;
+  constexpr double       height      = 0.1;
+  constexpr double       cell_height = height / 2.;
+
+  double
+  traction(const double time)
+  {
+    return amplitude * std::sin(2. * numbers::PI * time / load_period);
+  }
+
+  /** [0, 1] x [0, 0.1], 20 x 2 Q1 cells, clamped at x = 0, Newmark. */
+  std::string
+  strip_parameters(const std::string &x_max_condition)
+  {
+    return "subsection Mesh\n"
+           "  set Upper corner = 1, 0.1\n"
+           "  set Subdivisions = 20, 2\n"
+           "end\n"
+           "subsection Materials\n"
+           "  subsection solid\n"
+           "    set Young's modulus = 1e9\n"
+           "    set Density = 1000\n"
+           "  end\n"
+           "end\n"
+           "subsection Boundary conditions\n"
+           "  set Boundaries = x_min, x_max\n"
+           "  subsection x_min\n"
+           "    set Mechanical type = displacement\n"
+           "  end\n"
+           "  subsection x_max\n" +
+           x_max_condition +
+           "  end\n"
+           "end\n"
+           "subsection Time\n"
+           "  set Scheme = newmark\n"
+           "  set Time step = 5e-4\n"
+           "end\n"
+           "subsection Linear solver\n"
+           "  set Relative tolerance = 1e-13\n"
+           "end\n"
+           "subsection Output\n"
+           "  set Interval = 0\n"
+           "end\n";
+  }
+
+  /** The deflection of x = 1 averaged with the trapezoidal weights of Q1. */
+  double
+  tip_deflection(const std::vector<double> &reference,
+                 const std::vector<double> &positions)
+  {
+    double weighted = 0., weights = 0.;
+    for (std::size_t node = 0; node < reference.size() / 2; ++node)
+      if (std::abs(reference[2 * node] - 1.) < 1e-12)
+        {
+          const double y      = reference[2 * node + 1];
+          const double weight = (y < 1e-12 || y > height - 1e-12) ? 0.5 : 1.;
+          weighted += weight * (positions[2 * node + 1] - y);
+          weights += weight;
+        }
+    weighted = Utilities::MPI::sum(weighted, MPI_COMM_WORLD);
+    weights  = Utilities::MPI::sum(weights, MPI_COMM_WORLD);
+    return weighted / weights;
+  }
+
+  TEST(SolidCoupling, IteratedStepsReproduceTheTractionHistory)
+  {
+    // Reference: the traction as a boundary condition.
+    std::vector<double> reference_history;
+    {
+      const auto parameters = parameters_from_text(
+        "coupling_reference.prm",
+        strip_parameters(
+          "    set Mechanical type = traction\n"
+          "    set Traction = 0; 1e5 * sin(2 * pi * t / 0.02)\n"));
+      fsci::solid::SolidModel<2>       model(*parameters, MPI_COMM_WORLD);
+      fsci::solid::HeatSolver<2>       heat(model);
+      fsci::solid::ElasticitySolver<2> elasticity(model);
+      heat.setup();
+      elasticity.setup(heat.dof_handler(), heat.temperature());
+      model.set_time(0.);
+      elasticity.solve();
+      for (unsigned int step = 1; step <= n_steps; ++step)
+        {
+          model.set_time(step * time_step);
+          elasticity.advance_newmark(time_step);
+          reference_history.push_back(
+            elasticity.boundary_mean_displacement(1, 1));
+        }
+    }
+
+    // The fake coupler: the same load as nodal forces, after two wrong
+    // iterates per step.
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      std::ofstream("coupling_driven.prm")
+        << strip_parameters("    set Mechanical type = free\n");
+    MPI_Barrier(MPI_COMM_WORLD);
+    fsci::solid::SolidCoupling solid("coupling_driven.prm", MPI_COMM_WORLD);
+    ASSERT_EQ(solid.dimension(), 2u);
+    EXPECT_DOUBLE_EQ(solid.time_step(), time_step);
+    const std::vector<double> &reference = solid.reference_positions();
+    const std::size_t          n_nodes   = solid.n_local_nodes();
+    EXPECT_EQ(Utilities::MPI::sum(n_nodes, MPI_COMM_WORLD), 21u * 3u);
+
+    double max_difference = 0., max_deflection = 0., min_iterate_change = 1e300;
+    for (unsigned int step = 1; step <= n_steps; ++step)
+      {
+        const double time = solid.time() + solid.time_step();
+        // The consistent nodal loads per unit traction on x = 1.
+        std::vector<double> unit_loads(2 * n_nodes, 0.);
+        for (std::size_t node = 0; node < n_nodes; ++node)
+          if (std::abs(reference[2 * node] - 1.) < 1e-12)
+            {
+              const double y           = reference[2 * node + 1];
+              const bool   end_node    = y < 1e-12 || y > height - 1e-12;
+              unit_loads[2 * node + 1] = cell_height * (end_node ? 0.5 : 1.);
+            }
+        const std::vector<double> no_heat(n_nodes, 0.);
+        double                    first_deflection = 0.;
+        // Two wrong iterates (the traction off by +A and −A/2), then the
+        // right one.
+        for (const double error : {amplitude, -0.5 * amplitude, 0.})
+          {
+            std::vector<double> forces(2 * n_nodes);
+            for (std::size_t i = 0; i < forces.size(); ++i)
+              forces[i] = (traction(time) + error) * unit_loads[i];
+            const fsci::solid::NodalState state =
+              solid.iterate(forces, no_heat);
+            const double deflection =
+              tip_deflection(reference, state.positions);
+            if (error == amplitude)
+              first_deflection = deflection;
+            if (error == 0.)
+              {
+                min_iterate_change =
+                  std::min(min_iterate_change,
+                           std::abs(first_deflection - deflection));
+                max_difference =
+                  std::max(max_difference,
+                           std::abs(deflection - reference_history[step - 1]));
+                max_deflection = std::max(max_deflection, std::abs(deflection));
+              }
+          }
+        solid.accept_time_step();
+      }
+    EXPECT_NEAR(solid.time(), n_steps * time_step, 1e-12);
+    const double relative_difference = max_difference / max_deflection;
+    min_iterate_change /= max_deflection;
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      std::cout << "  [coupling, " << n_steps
+                << " steps x 3 iterates] max tip deflection " << max_deflection
+                << " m, relative difference to the traction run "
+                << relative_difference << std::endl;
+    EXPECT_LT(relative_difference, 1e-8);
+    // At every step the wrong first iterate put the tip elsewhere, by more
+    // than 1e-3 of the largest deflection (measured: 6e-3), far above the
+    // 1e-8 agreement asserted: what is tested is the restore.
+    EXPECT_GT(min_iterate_change, 1e-3);
+  }
+} // namespace
