@@ -165,29 +165,19 @@ namespace fsci::transfer::cli
       const auto &j = jacobian;
       if (dim == 2)
         return j[0][0] * j[1][1] - j[0][1] * j[1][0];
-      return j[0][0] * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) -
-             j[0][1] * (j[1][0] * j[2][2] - j[1][2] * j[2][0]) +
-             j[0][2] * (j[1][0] * j[2][1] - j[1][1] * j[2][0]);
+      return geometry::dot(j[0], geometry::cross(j[1], j[2]));
     }
 
     double
     simplex_measure(const Point *vertices, int dim)
     {
-      const Point u{vertices[1][0] - vertices[0][0],
-                    vertices[1][1] - vertices[0][1],
-                    vertices[1][2] - vertices[0][2]};
-      const Point v{vertices[2][0] - vertices[0][0],
-                    vertices[2][1] - vertices[0][1],
-                    vertices[2][2] - vertices[0][2]};
       if (dim == 2)
-        return std::abs(u[0] * v[1] - u[1] * v[0]) / 2;
-      const Point w{vertices[3][0] - vertices[0][0],
-                    vertices[3][1] - vertices[0][1],
-                    vertices[3][2] - vertices[0][2]};
-      return std::abs(u[0] * (v[1] * w[2] - v[2] * w[1]) -
-                      u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                      u[2] * (v[0] * w[1] - v[1] * w[0])) /
-             6;
+        return std::abs(
+          geometry::signed_area({vertices[0][0], vertices[0][1]},
+                                {vertices[1][0], vertices[1][1]},
+                                {vertices[2][0], vertices[2][1]}));
+      return std::abs(geometry::signed_volume(
+        vertices[0], vertices[1], vertices[2], vertices[3]));
     }
 
     geometry::SimplexQuadrature

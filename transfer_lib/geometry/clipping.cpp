@@ -1,5 +1,7 @@
 #include "transfer_lib/geometry/clipping.hpp"
 
+#include "transfer_lib/mesh/cell_decomposition.hpp"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -115,16 +117,11 @@ namespace fsci::transfer::geometry
     }
 
     // Faces, counter-clockwise seen from outside, of positively oriented
-    // standard cells in gmsh/VTK node order.
+    // standard cells in gmsh/VTK node order (the hexahedron's are the mesh
+    // module's).
     constexpr std::array<std::array<int, 4>, 4> tetrahedron_faces{
       {{0, 2, 1, -1}, {0, 1, 3, -1}, {0, 3, 2, -1}, {1, 2, 3, -1}}};
-    constexpr std::array<std::array<int, 4>, 6> hexahedron_faces{
-      {{0, 3, 2, 1},
-       {4, 5, 6, 7},
-       {0, 1, 5, 4},
-       {1, 2, 6, 5},
-       {2, 3, 7, 6},
-       {3, 0, 4, 7}}};
+    using internal::hexahedron_faces;
     constexpr std::array<std::array<int, 4>, 5> prism_faces{
       {{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}};
 
@@ -137,20 +134,6 @@ namespace fsci::transfer::geometry
     difference(const Vector3 &a, const Vector3 &b)
     {
       return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-    }
-
-    inline Vector3
-    cross(const Vector3 &a, const Vector3 &b)
-    {
-      return {a[1] * b[2] - a[2] * b[1],
-              a[2] * b[0] - a[0] * b[2],
-              a[0] * b[1] - a[1] * b[0]};
-    }
-
-    inline double
-    dot(const Vector3 &a, const Vector3 &b)
-    {
-      return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     }
 
     // The point where the segment p q crosses the plane, from the signed

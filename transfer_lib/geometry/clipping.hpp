@@ -28,6 +28,21 @@ namespace fsci::transfer::geometry
   using Vector2 = std::array<double, 2>;
   using Vector3 = std::array<double, 3>;
 
+  // The vector algebra that the clipping, the cell maps of the projection and
+  // the surface geometry of the mortar share.
+  inline double
+  dot(const Vector3 &a, const Vector3 &b)
+  {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  }
+  inline Vector3
+  cross(const Vector3 &a, const Vector3 &b)
+  {
+    return {a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0]};
+  }
+
   // { x : normal · x <= offset }. The normal need not be of unit length.
   struct HalfSpace2
   {
@@ -76,6 +91,7 @@ namespace fsci::transfer::geometry
     // Keeps the part inside `half_space`. Returns false once empty.
     // Vertices within the tolerance (see the top of this file) of the line
     // count as on it and are kept, so shared edges produce no slivers.
+    // Throws std::length_error if the result would exceed max_vertices.
     bool
     clip(const HalfSpace2 &half_space);
 

@@ -52,7 +52,8 @@ namespace fsci::transfer::io
   // 2D mesh must lie in the plane z = 0; its points have 2 coordinates.
   //
   // With `physical_tag`, only the cells of that physical group (of the top
-  // dimension) are kept, and it is an error if there are none. The mesh keeps
+  // dimension) are kept, and it is an error if there are none; unsupported
+  // elements outside that group are skipped, not reported. The mesh keeps
   // only the nodes its cells use, in the order of the file.
   GmshMesh
   read_gmsh(const std::string &path,

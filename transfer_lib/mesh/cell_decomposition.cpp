@@ -102,14 +102,6 @@ namespace fsci::transfer::internal
     // plane of the other three below which the face counts as planar.
     constexpr double planarity_tolerance = 1e-12;
 
-    constexpr std::array<std::array<int, 4>, 6> hexahedron_faces{
-      {{0, 3, 2, 1},
-       {4, 5, 6, 7},
-       {0, 1, 5, 4},
-       {1, 2, 6, 5},
-       {2, 3, 7, 6},
-       {3, 0, 4, 7}}};
-
     constexpr std::array<std::array<int, 4>, 3> prism_quadrilateral_faces{
       {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}};
 

@@ -29,6 +29,17 @@ namespace fsci::transfer::internal
   // Local node number of the cell centre in a decomposition that uses it.
   constexpr int cell_centre = 8;
 
+  // The faces of a hexahedron in gmsh/VTK node order, each a loop
+  // counter-clockwise seen from outside the positively oriented cell; shared
+  // by the planarity test of the split and the clipping of planar hexahedra.
+  inline constexpr std::array<std::array<int, 4>, 6> hexahedron_faces{
+    {{0, 3, 2, 1},
+     {4, 5, 6, 7},
+     {0, 1, 5, 4},
+     {1, 2, 6, 5},
+     {2, 3, 7, 6},
+     {3, 0, 4, 7}}};
+
   struct CellDecomposition
   {
     int  n_simplices       = 0;

@@ -104,7 +104,11 @@ namespace fsci::transfer
   // Checks a mesh before any work starts: dimension 2 or 3, cells of the
   // mesh's dimension, node indices in range, no NaN or infinite coordinate,
   // no inverted or degenerate cell (non-positive measure, relative to the
-  // cell's size). Throws InputError naming the mesh, the cell and the reason.
+  // cell's size; a quadrilateral, hexahedron or prism must also not fold
+  // over at any corner). A polyhedral cell must moreover be convex (2D: a
+  // counter-clockwise loop without reflex angle; 3D: faces of non-zero area
+  // with every vertex inside each face plane). Throws InputError naming the
+  // mesh, the cell and the reason.
   // An empty mesh is an error too: a caller that means "no solid" passes none.
   // The cells are checked on `threads` threads; the error reported is that
   // of the smallest failing cell whatever their number.
@@ -114,17 +118,19 @@ namespace fsci::transfer
   validate(const PolyhedralMesh &mesh, int threads = 1);
 
   // The cells of a finite element mesh seen as convex polytopes, for a P0
-  // space on them (a gmsh fluid mesh, or P0 targets in tests). Hexahedra with
-  // non-planar faces are not convex polytopes: they are rejected. The result
-  // keeps the mesh's name unless that is the default "solid mesh" (then it is
-  // the polyhedral default "fluid mesh").
+  // space on them (a gmsh fluid mesh, or P0 targets in tests). The mesh is
+  // validated first. Hexahedra and prisms with a non-planar quadrilateral
+  // face (a corner farther than 1e-10 times the cell size from the plane of
+  // the other three) are not convex polytopes: they are rejected with an
+  // InputError. The result keeps the mesh's name unless that is the default
+  // "solid mesh" (then it is the polyhedral default "fluid mesh").
   PolyhedralMesh
   to_polyhedral(const FiniteElementMesh &mesh);
 
   // Measure (area in 2D, volume in 3D) of every cell.
   // For finite element cells: the measure of the cell's split into
-  // simplices (see the projection header), which is the exact measure for
-  // planar faces.
+  // simplices (see mesh/cell_decomposition.hpp), which is the exact measure
+  // for planar faces.
   std::vector<double>
   cell_measures(const FiniteElementMesh &mesh, int threads = 1);
   std::vector<double>

@@ -10,6 +10,8 @@
 
 namespace fsci::transfer::surface_geometry
 {
+  using geometry::cross;
+  using geometry::dot;
   using geometry::Vector2;
   using geometry::Vector3;
 
@@ -29,18 +31,6 @@ namespace fsci::transfer::surface_geometry
   operator*(const double s, const Vector3 &a)
   {
     return {s * a[0], s * a[1], s * a[2]};
-  }
-  inline double
-  dot(const Vector3 &a, const Vector3 &b)
-  {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  }
-  inline Vector3
-  cross(const Vector3 &a, const Vector3 &b)
-  {
-    return {a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0]};
   }
   inline double
   norm(const Vector3 &a)

@@ -128,9 +128,11 @@ namespace fsci::transfer
   // the cell's nodal basis: psi_k = Σ_l A_kl phi_l with A = D_K M_K^{-1},
   // D_K = diag(∫_K phi_k), (M_K)_kl = ∫_K phi_k phi_l, so that
   // ∫_K psi_k phi_l = δ_kl ∫_K phi_k. Returns A row-major (n x n for a cell
-  // of n nodes). The integrals use Gauss rules exact for `quadrature_degree`
-  // (+2 on quadrilaterals, whose surface Jacobian is not constant): exact
-  // for segments, triangles and planar quadrilaterals of any shape.
+  // of n nodes). The integrals use Gauss rules exact for polynomials of
+  // degree 2 on segments, max(2, quadrature_degree) on triangles and
+  // max(2, quadrature_degree) + 2 on quadrilaterals (whose surface Jacobian
+  // is not constant): exact for segments, triangles and planar
+  // quadrilaterals of any shape. Throws InputError for a cell out of range.
   std::vector<double>
   dual_basis_coefficients(const SurfaceMesh &surface,
                           Index              cell,
@@ -162,16 +164,18 @@ namespace fsci::transfer
     double search_distance = -1.0;
     // Degree of polynomials integrated exactly on each clipped piece (2D:
     // Gauss-Legendre on the overlap interval; 3D: triangle rules on a fan of
-    // the clipped polygon, at most 8). The integrands are polynomial of
-    // degree 2 (P1 on P1) to 4 (Q1 on Q1, parallelograms); curved and
-    // distorted cells are integrated to this degree.
+    // the clipped polygon), 1 to 8 (InputError otherwise). The integrands
+    // are polynomial of degree 2 (P1 on P1) to 4 (Q1 on Q1,
+    // parallelograms); curved and distorted cells are integrated to this
+    // degree.
     int             quadrature_degree = 4;
     DualBasisDomain dual_basis_domain = DualBasisDomain::whole_cell;
     // A slave node whose covered fraction is below this value is not a
     // contact candidate: its rows of M, T and g~ are left empty (zero).
     // Guards the division by D_kk of a sliver overlap in covered_part mode.
     double coverage_threshold = 1e-10;
-    int    threads            = 2;
+    // At least 1 (InputError otherwise).
+    int threads = 2;
   };
 
   struct MortarStatistics

@@ -76,19 +76,8 @@ namespace fsci::transfer::internal
         }
     }
 
-    Point
-    cross(const Point &u, const Point &v)
-    {
-      return {u[1] * v[2] - u[2] * v[1],
-              u[2] * v[0] - u[0] * v[2],
-              u[0] * v[1] - u[1] * v[0]};
-    }
-
-    double
-    dot(const Point &u, const Point &v)
-    {
-      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    }
+    using geometry::cross;
+    using geometry::dot;
 
     double
     determinant(int dim, const Point *columns)
@@ -430,16 +419,10 @@ namespace fsci::transfer::internal
           }
         else
           {
-            auto cross = [](const Point &u, const Point &v) {
-              return Point{u[1] * v[2] - u[2] * v[1],
-                           u[2] * v[0] - u[0] * v[2],
-                           u[0] * v[1] - u[1] * v[0]};
-            };
             const Point  e12 = cross(edges[1], edges[2]);
-            const double det = edges[0][0] * e12[0] + edges[0][1] * e12[1] +
-                               edges[0][2] * e12[2];
-            const Point e20 = cross(edges[2], edges[0]);
-            const Point e01 = cross(edges[0], edges[1]);
+            const double det = dot(edges[0], e12);
+            const Point  e20 = cross(edges[2], edges[0]);
+            const Point  e01 = cross(edges[0], edges[1]);
             for (int d = 0; d < 3; ++d)
               {
                 rows[0][d] = e12[d] / det;

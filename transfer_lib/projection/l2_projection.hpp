@@ -7,6 +7,8 @@
 //   - nodal target (P1/Q1): the multiplier space is the dual (biorthogonal)
 //     basis psi_k of the target's nodal basis, element by element, so that the
 //     mass matrix against it is diagonal and B_kj = ∫ psi_k phi_j.
+// In both cases D is the row sum of B (D_kk = Σ_j B_kj: ∫ psi_k, or |c|,
+// over the part covered by the source), which is what makes T 1 = 1.
 // T moves intensive quantities (velocity, temperature); the transpose moves
 // extensive ones (force, heat) so that their total is conserved exactly.
 //

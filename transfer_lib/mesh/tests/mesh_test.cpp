@@ -2,6 +2,7 @@
 #include "transfer_lib/mesh/mesh.hpp"
 #include "transfer_lib/mesh/tests/test_meshes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
@@ -187,11 +188,13 @@ TEST(CellDecomposition, WarpedHexahedraUseTheCentre)
 TEST(CellDecomposition, PrismSplitsAgreeOnSharedFaces)
 {
   // Every permutation of global numbers gives three positive tetrahedra of
-  // total volume 1/2 on the reference prism.
+  // total volume 1/2 on the reference prism, and cuts each quadrilateral face
+  // along the diagonal through its node of smallest global number (and never
+  // along the other one), which is what makes two prisms that share the face
+  // split it alike.
   const std::vector<double> reference{
     0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1};
   std::vector<Index> global{0, 1, 2, 3, 4, 5};
-  int                permutations = 0;
   do
     {
       std::array<std::array<double, 3>, 6> positions;
@@ -224,10 +227,33 @@ TEST(CellDecomposition, PrismSplitsAgreeOnSharedFaces)
           volume += piece;
         }
       EXPECT_NEAR(volume, 0.5, 1e-15);
-      ++permutations;
+
+      auto is_edge = [&](int a, int b) {
+        for (int s = 0; s < 3; ++s)
+          {
+            const auto &t = split.simplices[s];
+            if (std::count(t.begin(), t.end(), a) == 1 &&
+                std::count(t.begin(), t.end(), b) == 1)
+              return true;
+          }
+        return false;
+      };
+      const std::array<std::array<int, 4>, 3> quadrilateral_faces{
+        {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}};
+      for (const auto &face : quadrilateral_faces)
+        {
+          int smallest = 0;
+          for (int i = 1; i < 4; ++i)
+            if (global[face[i]] < global[face[smallest]])
+              smallest = i;
+          EXPECT_TRUE(is_edge(face[smallest], face[(smallest + 2) % 4]))
+            << "face " << face[0] << face[1] << face[2] << face[3];
+          EXPECT_FALSE(
+            is_edge(face[(smallest + 1) % 4], face[(smallest + 3) % 4]))
+            << "face " << face[0] << face[1] << face[2] << face[3];
+        }
     }
   while (std::next_permutation(global.begin(), global.end()));
-  EXPECT_EQ(permutations, 720);
 }
 
 TEST(Validate, AcceptsGoodMeshes)
