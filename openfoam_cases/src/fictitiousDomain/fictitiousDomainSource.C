@@ -1,7 +1,7 @@
 #include "fictitiousDomainSource.H"
+#include "fictitiousDomainMesh.H"
 
 #include "addToRunTimeSelectionTable.H"
-#include "emptyPolyPatch.H"
 #include "fvMatrices.H"
 #include "fvmSup.H"
 #include "IOdictionary.H"
@@ -109,9 +109,9 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
             (
                 gmsh.mesh,
                 motion_,
-                fluidCells(),
+                fictitiousDomainFluidCells(mesh_, name_),
                 std::vector<double>(mesh_.V().begin(), mesh_.V().end()),
-                cellCentres(),
+                fictitiousDomainCellCentres(mesh_),
                 time.value(),
                 1
             )
@@ -142,138 +142,6 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
         << ": covered volume " << gSum(chi_.primitiveField()*mesh_.V().field())
         << ", penalty factor " << penaltyFactor_
         << (motion_.is_fixed() ? ", fixed" : ", moving") << decrIndent << endl;
-}
-
-
-::fsci::transfer::PolyhedralMesh
-Foam::fv::fictitiousDomainSource::fluidCells() const
-{
-    ::fsci::transfer::PolyhedralMesh cells;
-    cells.name = mesh_.time().path()/"constant"/"polyMesh";
-    const pointField& points = mesh_.points();
-    const faceList& faces = mesh_.faces();
-
-    // One cell thick with empty front and back patches: each cell is the
-    // polygon of its face with the smaller z, counter-clockwise in xy.
-    labelList bottomFace(mesh_.nCells(), -1);
-    scalarList bottomZ(mesh_.nCells(), GREAT);
-    bool twoDimensional = false;
-    for (const polyPatch& patch : mesh_.boundaryMesh())
-    {
-        if (!isA<emptyPolyPatch>(patch) || patch.empty())
-        {
-            continue;
-        }
-        twoDimensional = true;
-        const vectorField::subField areas = patch.faceAreas();
-        const vectorField::subField centres = patch.faceCentres();
-        forAll(patch, i)
-        {
-            if (mag(areas[i].z()) < (1 - 1e-8)*mag(areas[i]))
-            {
-                FatalErrorInFunction
-                    << "fvOption " << name_ << ": face " << patch.start() + i
-                    << " of the empty patch " << patch.name()
-                    << " is not normal to z (normal " << areas[i]/mag(areas[i])
-                    << "): a 2D mesh must be one cell thick in z"
-                    << exit(FatalError);
-            }
-            const label celli = patch.faceCells()[i];
-            if (centres[i].z() < bottomZ[celli])
-            {
-                bottomZ[celli] = centres[i].z();
-                bottomFace[celli] = patch.start() + i;
-            }
-        }
-    }
-
-    if (twoDimensional)
-    {
-        cells.dim = 2;
-        cells.points.reserve(2*points.size());
-        for (const point& p : points)
-        {
-            cells.points.push_back(p.x());
-            cells.points.push_back(p.y());
-        }
-        cells.cell_offsets.push_back(0);
-        forAll(bottomFace, celli)
-        {
-            if (bottomFace[celli] < 0)
-            {
-                FatalErrorInFunction
-                    << "fvOption " << name_ << ": cell " << celli
-                    << " has no face on an empty patch: a 2D mesh must be "
-                    << "one cell thick in z" << exit(FatalError);
-            }
-            const face& polygon = faces[bottomFace[celli]];
-            scalar twiceArea = 0;
-            forAll(polygon, i)
-            {
-                const point& a = points[polygon[i]];
-                const point& b = points[polygon.nextLabel(i)];
-                twiceArea += a.x()*b.y() - b.x()*a.y();
-            }
-            if (twiceArea > 0)
-            {
-                for (const label pointi : polygon)
-                {
-                    cells.cell_vertices.push_back(pointi);
-                }
-            }
-            else
-            {
-                forAllReverse(polygon, i)
-                {
-                    cells.cell_vertices.push_back(polygon[i]);
-                }
-            }
-            cells.cell_offsets.push_back(cells.cell_vertices.size());
-        }
-        return cells;
-    }
-
-    cells.dim = 3;
-    cells.points.reserve(3*points.size());
-    for (const point& p : points)
-    {
-        cells.points.push_back(p.x());
-        cells.points.push_back(p.y());
-        cells.points.push_back(p.z());
-    }
-    cells.face_offsets.push_back(0);
-    for (const face& f : faces)
-    {
-        for (const label pointi : f)
-        {
-            cells.face_vertices.push_back(pointi);
-        }
-        cells.face_offsets.push_back(cells.face_vertices.size());
-    }
-    cells.cell_offsets.push_back(0);
-    for (const cell& c : mesh_.cells())
-    {
-        for (const label facei : c)
-        {
-            cells.cell_faces.push_back(facei);
-        }
-        cells.cell_offsets.push_back(cells.cell_faces.size());
-    }
-    return cells;
-}
-
-
-std::vector<double> Foam::fv::fictitiousDomainSource::cellCentres() const
-{
-    std::vector<double> centres;
-    centres.reserve(3*mesh_.nCells());
-    for (const point& centre : mesh_.C().primitiveField())
-    {
-        centres.push_back(centre.x());
-        centres.push_back(centre.y());
-        centres.push_back(centre.z());
-    }
-    return centres;
 }
 
 

@@ -106,13 +106,6 @@ class fictitiousDomainSource
 
     autoPtr<OFstream> forceFile_;
 
-    // The fluid cells as transfer_lib polygons (2D, one cell thick with
-    // empty patches normal to z) or polyhedra (3D).
-    fsci::transfer::PolyhedralMesh fluidCells() const;
-
-    // The solver's cell centres, 3 coordinates per cell.
-    std::vector<double> cellCentres() const;
-
     // Fails unless the body overlaps the fluid somewhere (over all ranks).
     void checkOverlap(const word& when) const;
 
