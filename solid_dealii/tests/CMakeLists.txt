@@ -31,3 +31,15 @@ fsci_solid_test(solid_input_tests input_tests.cc)
 fsci_solid_test(solid_field_output_tests field_output_tests.cc)
 fsci_solid_test(solid_cantilever_dynamics_tests cantilever_dynamics_tests.cc)
 fsci_solid_test(solid_coupling_tests coupling_tests.cc)
+
+# Material-point tests of the finite-strain laws: no mesh, no MPI, so one
+# process and gtest's own main; the laws are header-only, so the test does
+# not wait for the fsci_solid library.
+add_executable(solid_finite_strain_material_tests
+  finite_strain_material_tests.cc)
+deal_ii_setup_target(solid_finite_strain_material_tests RELEASE)
+target_include_directories(solid_finite_strain_material_tests
+  PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(solid_finite_strain_material_tests GTest::gtest_main)
+add_test(NAME solid.solid_finite_strain_material_tests
+  COMMAND solid_finite_strain_material_tests)
