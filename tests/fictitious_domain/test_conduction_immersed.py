@@ -35,17 +35,15 @@ $FSCI_BUILD_DIR/openfoam/{lib,bin}; these tests fail, not skip, when they
 are missing.
 """
 
-import os
 import re
 import shutil
-import subprocess
 from pathlib import Path
 
 import gmsh
 import numpy as np
 import pytest
+from openfoam_testing import openfoam_environment, run_logged  # noqa: F401 (fixture)
 
-REPOSITORY = Path(__file__).resolve().parents[2]
 CASE_TEMPLATE = Path(__file__).resolve().parent / "conduction_channel"
 SOLVER_CASE_TEMPLATE = Path(__file__).resolve().parent / "heated_channel"
 POISEUILLE_CASE_TEMPLATE = Path(__file__).resolve().parent / "periodic_channel"
@@ -64,19 +62,6 @@ LOW_SURFACE, HIGH_SURFACE = 0.25, 1.25
 
 TEMPERATURE_TOLERANCE = 1e-6  # relative to T2 - T1
 CHI_TOLERANCE = 1e-12
-
-
-@pytest.fixture(scope="module")
-def openfoam_environment():
-    """The environment of scripts/openfoam-env.sh, as the run scripts see it."""
-    environment_script = REPOSITORY / "scripts" / "openfoam-env.sh"
-    dump = subprocess.run(
-        ["bash", "-c", f'source "{environment_script}" && env -0'],
-        check=True,
-        capture_output=True,
-        env=os.environ.copy(),
-    ).stdout.decode()
-    return dict(entry.split("=", 1) for entry in dump.split("\0") if "=" in entry)
 
 
 @pytest.fixture(scope="module")
@@ -103,21 +88,6 @@ def write_slabs(path, low_surface, high_surface):
         gmsh.write(str(path))
     finally:
         gmsh.finalize()
-
-
-def run_logged(command, case_directory, environment):
-    """Runs an OpenFOAM application in the case; returns (exit code, log)."""
-    result = subprocess.run(
-        command,
-        cwd=case_directory,
-        # OpenFOAM trusts PWD for the case path and warns when it is stale.
-        env={**environment, "PWD": str(case_directory)},
-        capture_output=True,
-        text=True,
-    )
-    log = result.stdout + result.stderr
-    (case_directory / ("log." + Path(command[0]).name)).write_text(log)
-    return result.returncode, log
 
 
 def run_case(case_directory, environment, solver=SCALAR_TRANSPORT_FOAM):

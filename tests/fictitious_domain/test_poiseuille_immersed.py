@@ -39,17 +39,15 @@ these tests fail, not skip, when it is missing.
 """
 
 import csv
-import os
 import re
 import shutil
-import subprocess
 from pathlib import Path
 
 import gmsh
 import numpy as np
 import pytest
+from openfoam_testing import openfoam_environment, run_logged  # noqa: F401 (fixture)
 
-REPOSITORY = Path(__file__).resolve().parents[2]
 CASE_TEMPLATE = Path(__file__).resolve().parent / "periodic_channel"
 LIBRARY_NAME = "libfictitiousDomain.so"
 PIMPLE_FOAM = "/usr/bin/pimpleFoam"
@@ -84,19 +82,6 @@ LOW_SURFACE, HIGH_SURFACE = 0.25, 1.25
 PROFILE_TOLERANCE = 1e-4  # relative to the centreline velocity
 FORCE_TOLERANCE = 1e-5  # relative to G times the mesh volume
 CHI_TOLERANCE = 1e-12
-
-
-@pytest.fixture(scope="module")
-def openfoam_environment():
-    """The environment of scripts/openfoam-env.sh, as the run scripts see it."""
-    environment_script = REPOSITORY / "scripts" / "openfoam-env.sh"
-    dump = subprocess.run(
-        ["bash", "-c", f'source "{environment_script}" && env -0'],
-        check=True,
-        capture_output=True,
-        env=os.environ.copy(),
-    ).stdout.decode()
-    return dict(entry.split("=", 1) for entry in dump.split("\0") if "=" in entry)
 
 
 @pytest.fixture(scope="module")
@@ -191,21 +176,6 @@ def make_three_dimensional(case_directory):
         type            cyclic;
     }""",
         )
-
-
-def run_logged(command, case_directory, environment):
-    """Runs an OpenFOAM application in the case; returns (exit code, log)."""
-    result = subprocess.run(
-        command,
-        cwd=case_directory,
-        # OpenFOAM trusts PWD for the case path and warns when it is stale.
-        env={**environment, "PWD": str(case_directory)},
-        capture_output=True,
-        text=True,
-    )
-    log = result.stdout + result.stderr
-    (case_directory / ("log." + Path(command[0]).name)).write_text(log)
-    return result.returncode, log
 
 
 def prepare_case(destination, walls_entry=None, with_walls=True):

@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from openfoam_testing import openfoam_environment, run_logged  # noqa: F401 (fixture)
 
-REPOSITORY = Path(__file__).resolve().parents[2]
 CASE_TEMPLATE = Path(__file__).resolve().parent / "periodic_box"
 LIBRARY_NAME = "libfsciUniformAcceleration.so"
 PIMPLE_FOAM = "/usr/bin/pimpleFoam"
@@ -37,39 +37,10 @@ RELATIVE_TOLERANCE = 1e-6
 
 
 @pytest.fixture(scope="module")
-def openfoam_environment():
-    """The environment of scripts/openfoam-env.sh, as the run scripts see it."""
-    environment_script = REPOSITORY / "scripts" / "openfoam-env.sh"
-    dump = subprocess.run(
-        ["bash", "-c", f'source "{environment_script}" && env -0'],
-        check=True,
-        capture_output=True,
-        env=os.environ.copy(),
-    ).stdout.decode()
-    return dict(entry.split("=", 1) for entry in dump.split("\0") if "=" in entry)
-
-
-@pytest.fixture(scope="module")
 def library_path(openfoam_environment):
     path = Path(openfoam_environment["FOAM_USER_LIBBIN"]) / LIBRARY_NAME
     assert path.is_file(), f"{path} does not exist: run 'make build' first"
     return path
-
-
-def run_logged(command, case_directory, environment):
-    """Runs an OpenFOAM application in the case; returns (exit code, log)."""
-    result = subprocess.run(
-        command,
-        cwd=case_directory,
-        # OpenFOAM trusts PWD for the case path and warns when it is stale.
-        env={**environment, "PWD": str(case_directory)},
-        capture_output=True,
-        text=True,
-    )
-    log = result.stdout + result.stderr
-    log_name = "log." + Path(command[0]).name
-    (case_directory / log_name).write_text(log)
-    return result.returncode, log
 
 
 def prepare_case(destination, with_option, fvoption_text=None):
