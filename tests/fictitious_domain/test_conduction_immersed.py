@@ -47,7 +47,6 @@ from openfoam_testing import openfoam_environment, run_logged  # noqa: F401 (fix
 CASE_TEMPLATE = Path(__file__).resolve().parent / "conduction_channel"
 SOLVER_CASE_TEMPLATE = Path(__file__).resolve().parent / "heated_channel"
 POISEUILLE_CASE_TEMPLATE = Path(__file__).resolve().parent / "periodic_channel"
-LIBRARY_NAME = "libfictitiousDomain.so"
 SCALAR_TRANSPORT_FOAM = "/usr/bin/scalarTransportFoam"
 BLOCK_MESH = "/usr/bin/blockMesh"
 PIMPLE_FOAM = "/usr/bin/pimpleFoam"
@@ -62,13 +61,6 @@ LOW_SURFACE, HIGH_SURFACE = 0.25, 1.25
 
 TEMPERATURE_TOLERANCE = 1e-6  # relative to T2 - T1
 CHI_TOLERANCE = 1e-12
-
-
-@pytest.fixture(scope="module")
-def library_path(openfoam_environment):
-    path = Path(openfoam_environment["FOAM_USER_LIBBIN"]) / LIBRARY_NAME
-    assert path.is_file(), f"{path} does not exist: run 'make build' first"
-    return path
 
 
 def write_slabs(path, low_surface, high_surface):

@@ -49,7 +49,6 @@ import pytest
 from openfoam_testing import openfoam_environment, run_logged  # noqa: F401 (fixture)
 
 CASE_TEMPLATE = Path(__file__).resolve().parent / "periodic_channel"
-LIBRARY_NAME = "libfictitiousDomain.so"
 PIMPLE_FOAM = "/usr/bin/pimpleFoam"
 BLOCK_MESH = "/usr/bin/blockMesh"
 
@@ -82,13 +81,6 @@ LOW_SURFACE, HIGH_SURFACE = 0.25, 1.25
 PROFILE_TOLERANCE = 1e-4  # relative to the centreline velocity
 FORCE_TOLERANCE = 1e-5  # relative to G times the mesh volume
 CHI_TOLERANCE = 1e-12
-
-
-@pytest.fixture(scope="module")
-def library_path(openfoam_environment):
-    path = Path(openfoam_environment["FOAM_USER_LIBBIN"]) / LIBRARY_NAME
-    assert path.is_file(), f"{path} does not exist: run 'make build' first"
-    return path
 
 
 def write_slabs(path, low_surface, high_surface, x_range=(-0.05, 0.15), dim=2):
