@@ -2,6 +2,9 @@
 
 #include "emptyPolyPatch.H"
 #include "volFields.H"
+#include "IOdictionary.H"
+
+#include "transfer_lib/io/mesh_readers.hpp"
 
 
 ::fsci::transfer::PolyhedralMesh Foam::fv::fictitiousDomainFluidCells
@@ -136,4 +139,73 @@ std::vector<double> Foam::fv::fictitiousDomainCellCentres(const fvMesh& mesh)
         centres.push_back(centre.z());
     }
     return centres;
+}
+
+
+Foam::scalar Foam::fv::fictitiousDomainTransportCoefficient
+(
+    const fvMesh& mesh,
+    const word& optionName,
+    const word& keyword,
+    const char* meaning
+)
+{
+    if (!mesh.foundObject<IOdictionary>("transportProperties"))
+    {
+        FatalErrorInFunction
+            << "fvOption " << optionName << " needs the " << meaning << " "
+            << keyword << " of constant/transportProperties for its penalty, "
+            << "and the solver has not read that dictionary"
+            << exit(FatalError);
+    }
+    const IOdictionary& transport =
+        mesh.lookupObject<IOdictionary>("transportProperties");
+    const scalar value =
+        dimensionedScalar(keyword, dimViscosity, transport).value();
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(transport)
+            << "'" << keyword << "' must be positive for the penalty of fvOption "
+            << optionName << ", got " << value << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+std::unique_ptr<fsci::fluid::FictitiousDomainBody>
+Foam::fv::fictitiousDomainBody
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs,
+    const word& optionName,
+    const fileName& bodyMeshFile,
+    const label physicalGroup,
+    const ::fsci::fluid::RigidMotion& motion
+)
+{
+    try
+    {
+        const fsci::transfer::io::GmshMesh gmsh =
+            physicalGroup < 0
+          ? fsci::transfer::io::read_gmsh(bodyMeshFile)
+          : fsci::transfer::io::read_gmsh(bodyMeshFile, int(physicalGroup));
+
+        return std::make_unique<fsci::fluid::FictitiousDomainBody>
+        (
+            gmsh.mesh,
+            motion,
+            fictitiousDomainFluidCells(mesh, optionName),
+            std::vector<double>(mesh.V().begin(), mesh.V().end()),
+            fictitiousDomainCellCentres(mesh),
+            mesh.time().value(),
+            1
+        );
+    }
+    catch (const fsci::transfer::InputError& error)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "fvOption " << optionName << ", bodyMesh " << bodyMeshFile
+            << ": " << error.what() << exit(FatalIOError);
+    }
+    return nullptr;
 }

@@ -4,9 +4,6 @@
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
 #include "fvmSup.H"
-#include "IOdictionary.H"
-
-#include "transfer_lib/io/mesh_readers.hpp"
 
 #include <utility>
 
@@ -76,53 +73,16 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
 {
     read(dict);
 
-    if (!mesh_.foundObject<IOdictionary>("transportProperties"))
-    {
-        FatalErrorInFunction
-            << "fvOption " << name_ << " needs the kinematic viscosity nu of "
-            << "constant/transportProperties for its penalty, and the solver "
-            << "has not read that dictionary" << exit(FatalError);
-    }
-    const IOdictionary& transport =
-        mesh_.lookupObject<IOdictionary>("transportProperties");
-    viscosity_ = dimensionedScalar("nu", dimViscosity, transport).value();
-    if (!(viscosity_ > 0))
-    {
-        FatalIOErrorInFunction(transport)
-            << "'nu' must be positive for the penalty of fvOption " << name_
-            << ", got " << viscosity_ << exit(FatalIOError);
-    }
+    viscosity_ = fictitiousDomainTransportCoefficient
+    (
+        mesh_, name_, "nu", "kinematic viscosity"
+    );
+    body_ = fictitiousDomainBody
+    (
+        mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_, motion_
+    );
 
     const Time& time = mesh_.time();
-    try
-    {
-        const fsci::transfer::io::GmshMesh gmsh =
-            physicalGroup_ < 0
-          ? fsci::transfer::io::read_gmsh(bodyMeshFile_)
-          : fsci::transfer::io::read_gmsh(bodyMeshFile_, int(physicalGroup_));
-
-        // The multiplier runs on the solver's ranks; MPI ranks already use
-        // the cores, so the projection runs on one thread.
-        body_.reset
-        (
-            new fsci::fluid::FictitiousDomainBody
-            (
-                gmsh.mesh,
-                motion_,
-                fictitiousDomainFluidCells(mesh_, name_),
-                std::vector<double>(mesh_.V().begin(), mesh_.V().end()),
-                fictitiousDomainCellCentres(mesh_),
-                time.value(),
-                1
-            )
-        );
-    }
-    catch (const fsci::transfer::InputError& error)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "fvOption " << name_ << ", bodyMesh " << bodyMeshFile_
-            << ": " << error.what() << exit(FatalIOError);
-    }
     checkOverlap("at t = " + Foam::name(time.value()));
     copyCellData();
 

@@ -4,9 +4,6 @@
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
 #include "fvmSup.H"
-#include "IOdictionary.H"
-
-#include "transfer_lib/io/mesh_readers.hpp"
 
 namespace Foam
 {
@@ -54,52 +51,16 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
 {
     read(dict);
 
-    if (!mesh_.foundObject<IOdictionary>("transportProperties"))
-    {
-        FatalErrorInFunction
-            << "fvOption " << name_ << " needs the thermal diffusivity DT of "
-            << "constant/transportProperties for its penalty, and the solver "
-            << "has not read that dictionary" << exit(FatalError);
-    }
-    const IOdictionary& transport =
-        mesh_.lookupObject<IOdictionary>("transportProperties");
-    diffusivity_ = dimensionedScalar("DT", dimViscosity, transport).value();
-    if (!(diffusivity_ > 0))
-    {
-        FatalIOErrorInFunction(transport)
-            << "'DT' must be positive for the penalty of fvOption " << name_
-            << ", got " << diffusivity_ << exit(FatalIOError);
-    }
-
-    const Time& time = mesh_.time();
-    try
-    {
-        const fsci::transfer::io::GmshMesh gmsh =
-            physicalGroup_ < 0
-          ? fsci::transfer::io::read_gmsh(bodyMeshFile_)
-          : fsci::transfer::io::read_gmsh(bodyMeshFile_, int(physicalGroup_));
-
-        // A fixed body: only chi is used, computed once.
-        body_.reset
-        (
-            new fsci::fluid::FictitiousDomainBody
-            (
-                gmsh.mesh,
-                fsci::fluid::RigidMotion(),
-                fictitiousDomainFluidCells(mesh_, name_),
-                std::vector<double>(mesh_.V().begin(), mesh_.V().end()),
-                fictitiousDomainCellCentres(mesh_),
-                time.value(),
-                1
-            )
-        );
-    }
-    catch (const fsci::transfer::InputError& error)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "fvOption " << name_ << ", bodyMesh " << bodyMeshFile_
-            << ": " << error.what() << exit(FatalIOError);
-    }
+    diffusivity_ = fictitiousDomainTransportCoefficient
+    (
+        mesh_, name_, "DT", "thermal diffusivity"
+    );
+    // A fixed body: only chi is used, computed once.
+    body_ = fictitiousDomainBody
+    (
+        mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_,
+        fsci::fluid::RigidMotion()
+    );
     if (!(returnReduce(body_->overlap_measure(), sumOp<scalar>()) > 0))
     {
         FatalErrorInFunction
