@@ -18,13 +18,13 @@ import studies as study_files  # noqa: E402
 configfile: "config/config.yaml"
 
 CONFIG_SCHEMA = "workflow/schemas/config.schema.yaml"
-STUDY_SCHEMA = "workflow/schemas/study.schema.yaml"
+SCHEMA_DIR = "workflow/schemas"
 STUDIES_DIR = "config/studies"
 
 try:
     study_files.validate_document(config, study_files.load_yaml(CONFIG_SCHEMA), "config")
     STUDIES = {
-        name: study_files.load_study(name, STUDIES_DIR, STUDY_SCHEMA)
+        name: study_files.load_study(name, STUDIES_DIR, SCHEMA_DIR)
         for name in study_files.available_studies(STUDIES_DIR)
     }
     for name in config["studies"]:
@@ -51,6 +51,8 @@ localrules:
 include: "workflow/rules/common.smk"
 include: "workflow/rules/meshes.smk"
 include: "workflow/rules/transfer.smk"
+include: "workflow/rules/fluid.smk"
+include: "workflow/rules/solid.smk"
 
 
 rule all:

@@ -12,8 +12,14 @@ tools:
   # Relative paths are taken from the working directory (the repository root);
   # ${FSCI_BUILD_DIR} is the build directory (`build` unless make says otherwise).
   fsci_transfer: ${FSCI_BUILD_DIR}/transfer_lib/cli/fsci-transfer
+  fsci_solid: ${FSCI_BUILD_DIR}/solid_dealii/fsci-solid
   blockmesh: /usr/bin/blockMesh
   openfoam_project_dir: /usr/share/openfoam
+  # Debian's OpenFOAM applications (pimpleFoam, decomposePar, foamToVTK, gmshToFoam, ...).
+  openfoam_bin_dir: /usr/bin
+  # What `make build` compiles with wmake: libfictitiousDomain.so and fictitiousDomainFoam.
+  openfoam_user_lib_dir: ${FSCI_BUILD_DIR}/openfoam/lib
+  openfoam_user_bin_dir: ${FSCI_BUILD_DIR}/openfoam/bin
 
 # Threads per job. The transfer rule passes its `threads:` to the tool as --threads,
 # so this is the one place the thread count of a case is set.
@@ -21,5 +27,15 @@ threads:
   transfer: 2
   mesh: 1
 
+# The one place MPI rank counts live. A fluid case with more than one rank gets a
+# decomposeParDict with this many subdomains and runs `mpirun -np N <solver> -parallel`; a solid
+# case runs `mpirun -np N fsci-solid`. Rules pass it on as their `threads:`, so the scheduler
+# counts every rank as a core.
+ranks:
+  fluid: 1
+  solid: 1
+
 limits:
   transfer_timeout_seconds: 600
+  fluid_timeout_seconds: 1800
+  solid_timeout_seconds: 1800

@@ -90,7 +90,27 @@ def validate_document(document: Any, schema: dict, source_name: str) -> None:
         raise SchemaError("\n".join(f"{source_name}: {message}" for message in messages))
 
 
-def load_study(study: str, studies_dir: str | Path, schema_path: str | Path) -> dict:
+def study_kinds(schema_dir: str | Path) -> list[str]:
+    """The kinds of study there are: one schema file each in <schema_dir>/studies/."""
+    return sorted(p.name.removesuffix(".schema.yaml")
+                  for p in (Path(schema_dir) / "studies").glob("*.schema.yaml"))
+
+
+def kind_schema(kind: str, schema_dir: str | Path) -> dict:
+    return load_yaml(Path(schema_dir) / "studies" / f"{kind}.schema.yaml")
+
+
+def validate_study(document: Any, schema_dir: str | Path, source_name: str) -> None:
+    """Checks `kind` first (study.schema.yaml and the list of kinds), then every
+    other key against the kind's own schema."""
+    validate_document(document, load_yaml(Path(schema_dir) / "study.schema.yaml"), source_name)
+    kinds = study_kinds(schema_dir)
+    if document["kind"] not in kinds:
+        raise SchemaError(f"{source_name}: key 'kind': '{document['kind']}' is not one of {kinds}")
+    validate_document(document, kind_schema(document["kind"], schema_dir), source_name)
+
+
+def load_study(study: str, studies_dir: str | Path, schema_dir: str | Path) -> dict:
     """Reads and validates config/studies/<study>.yaml; returns its content."""
     path = Path(studies_dir) / f"{study}.yaml"
     if not path.exists():
@@ -99,7 +119,9 @@ def load_study(study: str, studies_dir: str | Path, schema_path: str | Path) -> 
             f"{path}: no such study file (studies available: {', '.join(available)})"
         )
     document = load_yaml(path)
-    validate_document(document, load_yaml(schema_path), str(path))
+    if not isinstance(document, dict):
+        raise SchemaError(f"{path}: a study file is a mapping of keys, not {type(document).__name__}")
+    validate_study(document, schema_dir, str(path))
     return document
 
 

@@ -14,8 +14,9 @@ sys.path.insert(0, str(SCRIPTS))
 
 import studies  # noqa: E402
 
-STUDY_SCHEMA = REPOSITORY / "workflow" / "schemas" / "study.schema.yaml"
-CONFIG_SCHEMA = REPOSITORY / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA_DIR = REPOSITORY / "workflow" / "schemas"
+STUDY_SCHEMA = SCHEMA_DIR / "studies" / "transfer_convergence.schema.yaml"
+CONFIG_SCHEMA = SCHEMA_DIR / "config.schema.yaml"
 STUDIES_DIR = REPOSITORY / "config" / "studies"
 
 
@@ -26,7 +27,7 @@ def repository() -> Path:
 
 @pytest.fixture(scope="session")
 def shipped_study() -> dict:
-    return studies.load_study("transfer_convergence", STUDIES_DIR, STUDY_SCHEMA)
+    return studies.load_study("transfer_convergence", STUDIES_DIR, SCHEMA_DIR)
 
 
 @pytest.fixture
@@ -37,6 +38,7 @@ def study(shipped_study) -> dict:
 
 @pytest.fixture(scope="session")
 def study_schema() -> dict:
+    """The schema of the shipped study's kind."""
     return studies.load_yaml(STUDY_SCHEMA)
 
 

@@ -5,6 +5,7 @@ rule runs."""
 import subprocess
 import sys
 
+import jsonschema
 import pytest
 import yaml
 
@@ -59,11 +60,20 @@ def test_fewer_than_four_resolutions_are_refused(study, study_schema):
     assert "is too short" in message
 
 
-def test_unknown_kind_is_refused(study, study_schema):
+def test_unknown_kind_is_refused_with_the_known_ones(study, repository):
     study["kind"] = "transfer_divergence"
-    assert errors_of(study, study_schema) == [
-        "key 'kind': 'transfer_divergence' is not one of ['transfer_convergence']"
-    ]
+    with pytest.raises(studies.SchemaError) as raised:
+        studies.validate_study(study, repository / "workflow/schemas", "x.yaml")
+    known = studies.study_kinds(repository / "workflow/schemas")
+    assert "transfer_convergence" in known
+    assert str(raised.value) == f"x.yaml: key 'kind': 'transfer_divergence' is not one of {known}"
+
+
+def test_every_kind_schema_is_a_valid_schema_whose_kind_is_its_name(repository):
+    for kind in studies.study_kinds(repository / "workflow/schemas"):
+        schema = studies.kind_schema(kind, repository / "workflow/schemas")
+        jsonschema.validators.validator_for(schema).check_schema(schema)
+        assert schema["properties"]["kind"] == {"const": kind}
 
 
 def test_load_study_prefixes_every_error_with_the_file(tmp_path, repository, study):
@@ -72,7 +82,7 @@ def test_load_study_prefixes_every_error_with_the_file(tmp_path, repository, stu
     path = tmp_path / "x.yaml"
     path.write_text(yaml.safe_dump(study))
     with pytest.raises(studies.SchemaError) as raised:
-        studies.load_study("x", tmp_path, repository / "workflow/schemas/study.schema.yaml")
+        studies.load_study("x", tmp_path, repository / "workflow/schemas")
     lines = str(raised.value).splitlines()
     assert lines == [
         f"{path}: key 'geometry.second_solid.mesh_size_ratio': 1 should not be valid under {{'const': 1}}",
@@ -86,7 +96,8 @@ def test_config_errors_name_the_key(repository, config_schema):
     config["tools"]["gmsh"] = "/usr/bin/gmsh"
     assert errors_of(config, config_schema) == [
         "key 'threads.transfer': 0 is less than the minimum of 1",
-        "key 'tools.gmsh': unknown key (allowed: blockmesh, fsci_transfer, openfoam_project_dir)",
+        "key 'tools.gmsh': unknown key (allowed: blockmesh, fsci_solid, fsci_transfer, "
+        "openfoam_bin_dir, openfoam_project_dir, openfoam_user_bin_dir, openfoam_user_lib_dir)",
     ]
 
 

@@ -1,0 +1,1 @@
+# Cases and reports of the fluid studies (kinds: see workflow/schemas/studies/).

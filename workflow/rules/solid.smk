@@ -1,0 +1,1 @@
+# Cases and reports of the solid studies (kinds: see workflow/schemas/studies/).
