@@ -20,7 +20,8 @@ add_library(fsci_solid STATIC
   field_writer.cc
   thermo_elastic_problem.cc
   solid_coupling.cc
-  point_probes.cc)
+  point_probes.cc
+  run_summary.cc)
 add_library(fsci::solid ALIAS fsci_solid)
 # Headers are included as "solid_dealii/<header>.h".
 target_include_directories(fsci_solid PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,62 @@
+#ifndef FSCI_SOLID_FINITE_STRAIN_CELL_ASSEMBLER_H
+#define FSCI_SOLID_FINITE_STRAIN_CELL_ASSEMBLER_H
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+#include <vector>
+
+namespace fsci::solid
+{
+  /**
+   * What one body's finite-strain law contributes to the Newton system of the
+   * total-Lagrangian displacement formulation, cell by cell: the internal
+   * force vector
+   *   f_int,i = ∫_Ω0 P(F) : ∇_X φ_i dX,          F = I + ∇_X u,
+   * and its consistent tangent K_ij = ∂f_int,i / ∂u_j, for the displacement
+   * coefficients of one cell. The Newton solver (nonlinear_elasticity_solver)
+   * adds inertia, loads and external forces and solves K Δu = f_ext − f_int.
+   *
+   * Two kinds implement it: the pointwise laws of finite_strain_materials.h
+   * (P and ∂P/∂F at every quadrature point), and the nearly incompressible
+   * neo-Hookean law, whose volumetric part is evaluated on a dilatation
+   * projected cell by cell onto discontinuous polynomials (the displacement
+   * form of the mixed u–p–J element after static condensation). The second
+   * needs the whole cell at once, which is why the interface is a cell and
+   * not a quadrature point.
+   */
+  template <int dim>
+  class FiniteStrainCellAssembler
+  {
+  public:
+    virtual ~FiniteStrainCellAssembler() = default;
+
+    /**
+     * `fe_values` is reinitialised on the cell in the reference
+     * configuration with values, gradients, quadrature points and JxW;
+     * `cell_displacement` holds the cell's displacement coefficients in the
+     * order of its local degrees of freedom (a vector-valued FESystem whose
+     * only components are the dim displacement components). Overwrites
+     * `cell_tangent` (dofs × dofs) and `cell_internal_force` (dofs).
+     * Throws InvertedDeformationError (finite_strain_materials.h) when
+     * det F ≤ 0 at a quadrature point.
+     */
+    virtual void
+    assemble(const dealii::FEValues<dim> &fe_values,
+             const std::vector<double>   &cell_displacement,
+             dealii::FullMatrix<double>  &cell_tangent,
+             dealii::Vector<double>      &cell_internal_force) const = 0;
+
+    /**
+     * Cauchy stress σ = J⁻¹ P Fᵀ at each quadrature point of the cell, for
+     * output (stress components, von Mises). Throws InvertedDeformationError
+     * as assemble() does.
+     */
+    virtual std::vector<dealii::SymmetricTensor<2, dim>>
+    cauchy_stress(const dealii::FEValues<dim> &fe_values,
+                  const std::vector<double>   &cell_displacement) const = 0;
+  };
+} // namespace fsci::solid
+
+#endif
