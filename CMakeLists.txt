@@ -21,6 +21,11 @@ if(FSCI_BUILD_TESTS)
 endif()
 
 add_subdirectory(transfer_lib)
+# The OpenFOAM-free half of the fictitious-domain fvOptions (wmake builds the
+# library itself): its unit tests.
+if(FSCI_BUILD_TESTS)
+  add_subdirectory(openfoam_cases/src/fictitiousDomain/tests)
+endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/solid_dealii/CMakeLists.txt)
   add_subdirectory(solid_dealii)
 endif()

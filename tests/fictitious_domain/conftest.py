@@ -1,6 +1,7 @@
-"""What every fictitious-domain test needs: the project's fvOption library,
-built by `make build` into $FSCI_BUILD_DIR/openfoam/lib. A missing library is
-a failure, not a skip."""
+"""What every fictitious-domain test needs: the project's fvOption library
+and solver fictitiousDomainFoam, built by `make build` into
+$FSCI_BUILD_DIR/openfoam/{lib,bin}. A missing library or solver is a
+failure, not a skip."""
 
 from pathlib import Path
 
@@ -13,5 +14,12 @@ LIBRARY_NAME = "libfictitiousDomain.so"
 @pytest.fixture(scope="module")
 def library_path(openfoam_environment):
     path = Path(openfoam_environment["FOAM_USER_LIBBIN"]) / LIBRARY_NAME
+    assert path.is_file(), f"{path} does not exist: run 'make build' first"
+    return path
+
+
+@pytest.fixture(scope="module")
+def solver_path(openfoam_environment):
+    path = Path(openfoam_environment["FOAM_USER_APPBIN"]) / "fictitiousDomainFoam"
     assert path.is_file(), f"{path} does not exist: run 'make build' first"
     return path

@@ -24,8 +24,10 @@ error is 100 times larger (measured 99.99): the plain penalty's residual is
 the whole error. Bad input (a missing temperature) stops the run naming it.
 
 The project's solver fictitiousDomainFoam (pimpleFoam plus a temperature
-equation) gives the same steady profile with solveTemperature on, in
-transient steps (case template heated_channel), and with it off reproduces
+equation in rho c / k form, rho = Cp = k = 1 here) gives the same steady
+profile with solveTemperature on, in transient steps (case template
+heated_channel; a zero or missing rho, Cp or k stops it before the time
+loop, naming the file and the key), and with it off reproduces
 Debian's pimpleFoam on the immersed Poiseuille case of
 test_poiseuille_immersed.py (template periodic_channel) to 1e-10 of the
 centreline velocity.
@@ -42,7 +44,12 @@ from pathlib import Path
 import gmsh
 import numpy as np
 import pytest
-from openfoam_testing import openfoam_environment, run_logged  # noqa: F401 (fixture)
+from openfoam_testing import (  # noqa: F401 (fixture)
+    openfoam_environment,
+    read_internal_scalar_field,
+    read_internal_vector_field,
+    run_logged,
+)
 
 CASE_TEMPLATE = Path(__file__).resolve().parent / "conduction_channel"
 SOLVER_CASE_TEMPLATE = Path(__file__).resolve().parent / "heated_channel"
@@ -50,7 +57,6 @@ POISEUILLE_CASE_TEMPLATE = Path(__file__).resolve().parent / "periodic_channel"
 SCALAR_TRANSPORT_FOAM = "/usr/bin/scalarTransportFoam"
 BLOCK_MESH = "/usr/bin/blockMesh"
 PIMPLE_FOAM = "/usr/bin/pimpleFoam"
-SOLVER_NAME = "fictitiousDomainFoam"
 
 # Must match the case template (blockMeshDict, fvOptions).
 CELLS_X, CELLS_Y = 4, 60
@@ -87,35 +93,6 @@ def run_case(case_directory, environment, solver=SCALAR_TRANSPORT_FOAM):
     assert status == 0, f"blockMesh failed:\n{log[-3000:]}"
     return run_logged([solver], case_directory, environment)
 
-
-@pytest.fixture(scope="module")
-def solver_path(openfoam_environment):
-    path = Path(openfoam_environment["FOAM_USER_APPBIN"]) / SOLVER_NAME
-    assert path.is_file(), f"{path} does not exist: run 'make build' first"
-    return path
-
-
-def read_internal_vector_field(path):
-    text = path.read_text()
-    listed = re.search(
-        r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\((.*?)\)\s*;", text, flags=re.DOTALL
-    )
-    assert listed, f"no nonuniform internalField in {path}"
-    rows = re.findall(r"\(([^()]*)\)", listed.group(2))
-    values = np.array([[float(x) for x in row.split()] for row in rows])
-    assert values.shape == (int(listed.group(1)), 3), f"{path}: {values.shape}"
-    return values
-
-
-def read_internal_scalar_field(path):
-    text = path.read_text()
-    listed = re.search(
-        r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\((.*?)\)\s*;", text, flags=re.DOTALL
-    )
-    assert listed, f"no nonuniform internalField in {path}"
-    values = np.array([float(x) for x in listed.group(2).split()])
-    assert values.shape == (int(listed.group(1)),), f"{path}: {values.shape}"
-    return values
 
 
 def cell_centres_y():
@@ -285,17 +262,38 @@ def test_fictitious_domain_foam_without_temperature_reproduces_pimple_foam(
     assert np.abs(force - reference_force).max() < 1e-10 * np.abs(reference_force[:, 1]).max()
 
 
-def test_fictitious_domain_foam_rejects_a_non_positive_diffusivity(
-    tmp_path, openfoam_environment, library_path, solver_path
+@pytest.mark.parametrize("keyword", ["rho", "Cp", "k"])
+def test_fictitious_domain_foam_rejects_a_non_positive_heat_coefficient(
+    keyword, tmp_path, openfoam_environment, library_path, solver_path
 ):
-    case_directory = tmp_path / "bad_diffusivity"
+    """rho, Cp and k of constant/transportProperties: zero is an error naming
+    the file and the key, before the time loop."""
+    case_directory = tmp_path / f"bad_{keyword}"
     shutil.copytree(SOLVER_CASE_TEMPLATE, case_directory)
     transport = case_directory / "constant" / "transportProperties"
     text = transport.read_text()
-    assert text.count("DT              1;") == 1
-    transport.write_text(text.replace("DT              1;", "DT              0;"))
+    entry = f"{keyword:<16}1;"
+    assert text.count(entry) == 1
+    transport.write_text(text.replace(entry, f"{keyword:<16}0;"))
     write_slabs(case_directory / "constant" / "slabs.msh", LOW_SURFACE, HIGH_SURFACE)
     status, log = run_case(case_directory, openfoam_environment, str(solver_path))
-    assert status != 0, "fictitiousDomainFoam accepted DT = 0"
+    assert status != 0, f"fictitiousDomainFoam accepted {keyword} = 0"
     assert "FOAM FATAL IO ERROR" in log
-    assert "'DT' must be positive" in log and "transportProperties" in log, log[-2000:]
+    assert f"'{keyword}'" in log and "must be positive" in log, log[-2000:]
+    assert "transportProperties" in log and "Starting time loop" not in log
+
+
+def test_fictitious_domain_foam_names_a_missing_heat_coefficient(
+    tmp_path, openfoam_environment, library_path, solver_path
+):
+    case_directory = tmp_path / "no_k"
+    shutil.copytree(SOLVER_CASE_TEMPLATE, case_directory)
+    transport = case_directory / "constant" / "transportProperties"
+    text = transport.read_text()
+    assert text.count("k               1;\n") == 1
+    transport.write_text(text.replace("k               1;\n", ""))
+    write_slabs(case_directory / "constant" / "slabs.msh", LOW_SURFACE, HIGH_SURFACE)
+    status, log = run_case(case_directory, openfoam_environment, str(solver_path))
+    assert status != 0, "fictitiousDomainFoam ran without k"
+    assert "'k' (thermal conductivity, W/(m K)) is missing" in log, log[-2000:]
+    assert "transportProperties" in log and "Starting time loop" not in log

@@ -3,6 +3,10 @@
 #include "emptyPolyPatch.H"
 #include "volFields.H"
 #include "IOdictionary.H"
+#include "Function1.H"
+#include "Constant.H"
+
+#include <memory>
 
 #include "transfer_lib/io/mesh_readers.hpp"
 
@@ -160,6 +164,26 @@ Foam::scalar Foam::fv::fictitiousDomainTransportCoefficient
     }
     const IOdictionary& transport =
         mesh.lookupObject<IOdictionary>("transportProperties");
+    if
+    (
+        keyword == "DT" && !transport.found("DT")
+     && transport.found("k") && transport.found("rho") && transport.found("Cp")
+    )
+    {
+        const scalar k = dimensionedScalar
+        (
+            "k", dimPower/dimLength/dimTemperature, transport
+        ).value();
+        const scalar rhoCp = fictitiousDomainHeatCapacity(mesh);
+        if (!(k > 0) || !(rhoCp > 0))
+        {
+            FatalIOErrorInFunction(transport)
+                << "'k', 'rho' and 'Cp' must be positive for the penalty of "
+                << "fvOption " << optionName << ", got k " << k
+                << ", rho Cp " << rhoCp << exit(FatalIOError);
+        }
+        return k/rhoCp;
+    }
     const scalar value =
         dimensionedScalar(keyword, dimViscosity, transport).value();
     if (!(value > 0))
@@ -180,7 +204,7 @@ Foam::fv::fictitiousDomainBody
     const word& optionName,
     const fileName& bodyMeshFile,
     const label physicalGroup,
-    const ::fsci::fluid::RigidMotion& motion
+    ::fsci::fluid::RigidMotion motion
 )
 {
     try
@@ -193,7 +217,7 @@ Foam::fv::fictitiousDomainBody
         return std::make_unique<fsci::fluid::FictitiousDomainBody>
         (
             gmsh.mesh,
-            motion,
+            std::move(motion),
             fictitiousDomainFluidCells(mesh, optionName),
             std::vector<double>(mesh.V().begin(), mesh.V().end()),
             fictitiousDomainCellCentres(mesh),
@@ -208,4 +232,144 @@ Foam::fv::fictitiousDomainBody
             << ": " << error.what() << exit(FatalIOError);
     }
     return nullptr;
+}
+
+
+namespace
+{
+    // A Function1<vector> of time as the plain class's function; a constant
+    // zero is no function (no motion).
+    fsci::fluid::VectorFunction timeFunction
+    (
+        const Foam::dictionary& motion,
+        const Foam::word& keyword
+    )
+    {
+        if (!motion.found(keyword))
+        {
+            return {};
+        }
+        std::shared_ptr<Foam::Function1<Foam::vector>> function
+        (
+            Foam::Function1<Foam::vector>::New(keyword, motion).ptr()
+        );
+        if
+        (
+            Foam::isA<Foam::Function1Types::Constant<Foam::vector>>(*function)
+         && Foam::mag(function->value(0)) == 0
+        )
+        {
+            return {};
+        }
+        return [function](const double t)
+        {
+            const Foam::vector value = function->value(t);
+            return fsci::fluid::Vector{value.x(), value.y(), value.z()};
+        };
+    }
+}
+
+
+fsci::fluid::RigidMotion Foam::fv::fictitiousDomainMotion
+(
+    const dictionary& coeffs,
+    const word& optionName
+)
+{
+    fsci::fluid::RigidMotion result;
+    if (!coeffs.found("motion"))
+    {
+        return result;
+    }
+    const dictionary& motion = coeffs.subDict("motion");
+    result.velocity = timeFunction(motion, "velocity");
+    result.angular_velocity = timeFunction(motion, "angularVelocity");
+    const vector centre =
+        motion.lookupOrDefault<vector>("rotationCentre", Zero);
+    result.rotation_centre = {centre.x(), centre.y(), centre.z()};
+    return result;
+}
+
+
+Foam::fv::fictitiousDomainOverlapCheck::fictitiousDomainOverlapCheck
+(
+    const ::fsci::fluid::FictitiousDomainBody& body,
+    const word& optionName,
+    const fileName& bodyMeshFile,
+    const scalar time
+)
+:
+    optionName_(optionName),
+    bodyMeshFile_(bodyMeshFile),
+    initialOverlap_(returnReduce(body.overlap_measure(), sumOp<scalar>())),
+    fullyInside_(initialOverlap_ >= (1 - 1e-9)*body.body_measure())
+{
+    if (!(initialOverlap_ > 0))
+    {
+        FatalErrorInFunction
+            << "fvOption " << optionName_ << ": the body " << bodyMeshFile_
+            << " lies entirely outside the fluid domain at t = " << time
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::fv::fictitiousDomainOverlapCheck::check
+(
+    const ::fsci::fluid::FictitiousDomainBody& body,
+    const scalar time
+) const
+{
+    const scalar overlap =
+        returnReduce(body.overlap_measure(), sumOp<scalar>());
+    if (fullyInside_ ? overlap < (1 - 1e-9)*initialOverlap_ : !(overlap > 0))
+    {
+        FatalErrorInFunction
+            << "fvOption " << optionName_ << ": the body " << bodyMeshFile_
+            << " leaves the fluid domain at t = " << time << " (overlap "
+            << overlap << " of " << initialOverlap_ << " at the start, "
+            << (fullyInside_ ? "fully" : "partly") << " inside then)"
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::fv::fictitiousDomainMove
+(
+    ::fsci::fluid::FictitiousDomainBody& body,
+    const word& optionName,
+    const scalar time
+)
+{
+    try
+    {
+        body.move_to(time);
+    }
+    catch (const fsci::transfer::InputError& error)
+    {
+        FatalErrorInFunction
+            << "fvOption " << optionName << ": " << error.what()
+            << exit(FatalError);
+    }
+}
+
+
+Foam::scalar Foam::fv::fictitiousDomainHeatCapacity(const fvMesh& mesh)
+{
+    if (!mesh.foundObject<IOdictionary>("transportProperties"))
+    {
+        return 1;
+    }
+    const IOdictionary& transport =
+        mesh.lookupObject<IOdictionary>("transportProperties");
+    if (transport.found("rho") && transport.found("Cp"))
+    {
+        return
+            dimensionedScalar("rho", dimDensity, transport).value()
+           *dimensionedScalar
+            (
+                "Cp", dimEnergy/dimMass/dimTemperature, transport
+            ).value();
+    }
+    return 1;
 }

@@ -1,8 +1,10 @@
 /*---------------------------------------------------------------------------*\
     fsci: what the fictitious-domain fvOptions (momentum and temperature)
-    share: the fluid mesh as transfer_lib sees it, the body read onto it, and
-    the transport coefficient that scales the penalty, so that both hand
-    FictitiousDomainBody the same cells and check their input the same way.
+    share: the fluid mesh as transfer_lib sees it, the body read onto it,
+    its motion (Function1s of time) read from the `motion` block, the rule
+    for a body leaving the domain, and the transport coefficient that scales
+    the penalty, so that both hand FictitiousDomainBody the same cells and
+    check their input the same way.
 \*---------------------------------------------------------------------------*/
 
 #ifndef fictitiousDomainMesh_H
@@ -37,13 +39,64 @@ std::vector<double> fictitiousDomainCellCentres(const fvMesh& mesh);
 // The positive coefficient `keyword` of constant/transportProperties (nu for
 // the momentum penalty, DT for the temperature penalty, both m^2/s). A solver
 // that has not read the dictionary, or a value <= 0, is fatal, naming the
-// fvOption, the keyword and what it is (`meaning`).
+// fvOption, the keyword and what it is (`meaning`). For "DT" a dictionary
+// without DT but with k, rho and Cp gives k/(rho Cp) (fictitiousDomainFoam's
+// heat in rho c / k form).
 scalar fictitiousDomainTransportCoefficient
 (
     const fvMesh& mesh,
     const word& optionName,
     const word& keyword,
     const char* meaning
+);
+
+// The `motion` sub-dictionary of `coeffs` (none: a fixed body):
+//     velocity         Function1<vector> of time, m/s     (optional)
+//     angularVelocity  Function1<vector> of time, rad/s   (optional)
+//     rotationCentre   vector at t = 0                    (optional, 0)
+// e.g. `velocity (1 0 0);` or `velocity { type sine; ... }`. A constant zero
+// is no motion. The returned functions share ownership of the Function1s.
+::fsci::fluid::RigidMotion fictitiousDomainMotion
+(
+    const dictionary& coeffs,
+    const word& optionName
+);
+
+// The rule for a body leaving the fluid domain. At the start the body's
+// overlap with the fluid mesh (summed over the ranks) must be positive. A
+// body fully inside then (overlap >= (1 - 1e-9) of its measure) has left
+// when the overlap drops below (1 - 1e-9) of the initial one; a body only
+// partly inside (a wall slab longer than the channel) has left when the
+// overlap is zero. Both are fatal errors naming the option, the file and t.
+class fictitiousDomainOverlapCheck
+{
+    word optionName_;
+    fileName bodyMeshFile_;
+    scalar initialOverlap_;
+    bool fullyInside_;
+
+public:
+
+    fictitiousDomainOverlapCheck
+    (
+        const ::fsci::fluid::FictitiousDomainBody& body,
+        const word& optionName,
+        const fileName& bodyMeshFile,
+        const scalar time
+    );
+
+    // After each move.
+    void check(const ::fsci::fluid::FictitiousDomainBody& body, scalar time)
+        const;
+};
+
+// Moves the body to `time`: a transfer_lib InputError (a motion that leaves
+// the plane in 2D or turns its axis) is a fatal error naming the option.
+void fictitiousDomainMove
+(
+    ::fsci::fluid::FictitiousDomainBody& body,
+    const word& optionName,
+    scalar time
 );
 
 // The body meshed in `bodyMeshFile` (only its physical group
@@ -58,8 +111,12 @@ std::unique_ptr<::fsci::fluid::FictitiousDomainBody> fictitiousDomainBody
     const word& optionName,
     const fileName& bodyMeshFile,
     const label physicalGroup,
-    const ::fsci::fluid::RigidMotion& motion
+    ::fsci::fluid::RigidMotion motion
 );
+
+// rho*Cp of constant/transportProperties when both are there (the heat of
+// the penalty in watts), else 1 (kinematic heat, K m^3/s).
+scalar fictitiousDomainHeatCapacity(const fvMesh& mesh);
 
 } // End namespace fv
 } // End namespace Foam

@@ -5,6 +5,7 @@
 #include "fvMatrices.H"
 #include "fvmSup.H"
 
+#include <ctime>
 #include <utility>
 
 namespace Foam
@@ -19,21 +20,21 @@ namespace fv
 
 namespace
 {
-    fsci::fluid::Vector toArray(const Foam::vector& value)
-    {
-        return {value.x(), value.y(), value.z()};
-    }
-
-    // The covered fraction and the force density are written with the
-    // solver's fields.
-    Foam::IOobject writtenField(const Foam::word& name, const Foam::fvMesh& mesh)
+    // The covered fraction, the force density and the multiplier are
+    // written with the solver's fields; only the multiplier is read back.
+    Foam::IOobject writtenField
+    (
+        const Foam::word& name,
+        const Foam::fvMesh& mesh,
+        const Foam::IOobject::readOption read = Foam::IOobject::NO_READ
+    )
     {
         return Foam::IOobject
         (
             name,
             mesh.time().timeName(),
             mesh,
-            Foam::IOobject::NO_READ,
+            read,
             Foam::IOobject::AUTO_WRITE
         );
     }
@@ -53,7 +54,6 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
     physicalGroup_(-1),
     penaltyFactor_(1),
     rho_(1),
-    motion_(),
     viscosity_(0),
     body_(),
     chi_
@@ -68,6 +68,19 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
         mesh,
         dimensionedVector(dimAcceleration, Zero)
     ),
+    solidVelocity_
+    (
+        writtenField(sourceName + ":solidVelocity", mesh),
+        mesh,
+        dimensionedVector(dimVelocity, Zero)
+    ),
+    multiplier_
+    (
+        writtenField(sourceName + ":multiplier", mesh, IOobject::READ_IF_PRESENT),
+        mesh,
+        dimensionedVector(dimAcceleration, Zero)
+    ),
+    overlapCheck_(),
     lastTimeIndex_(-1),
     forceFile_()
 {
@@ -79,11 +92,24 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
     );
     body_ = fictitiousDomainBody
     (
-        mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_, motion_
+        mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_,
+        fictitiousDomainMotion(coeffs_, name_)
     );
 
     const Time& time = mesh_.time();
-    checkOverlap("at t = " + Foam::name(time.value()));
+    overlapCheck_.reset
+    (
+        new fictitiousDomainOverlapCheck
+        (
+            *body_, name_, bodyMeshFile_, time.value()
+        )
+    );
+    // A restart continues with the multiplier of its start time.
+    body_->set_multiplier
+    (
+        reinterpret_cast<const double*>(multiplier_.primitiveField().cdata())
+    );
+    multiplier_.oldTime();
     copyCellData();
 
     if (Pstream::master())
@@ -92,28 +118,17 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
             time.globalPath()/"postProcessing"/name_/time.timeName();
         mkDir(directory);
         forceFile_.reset(new OFstream(directory/"force.csv"));
-        forceFile_().precision(12);
+        forceFile_().precision(16);
         forceFile_()
             << "time,force_x,force_y,force_z,torque_x,torque_y,torque_z,"
-            << "max_constraint_violation" << nl;
+            << "max_constraint_violation,centre_x,centre_y,centre_z,"
+            << "rotation_x,rotation_y,rotation_z" << nl;
     }
 
     Info<< incrIndent << indent << "- body " << bodyMeshFile_
         << ": covered volume " << gSum(chi_.primitiveField()*mesh_.V().field())
         << ", penalty factor " << penaltyFactor_
-        << (motion_.is_fixed() ? ", fixed" : ", moving") << decrIndent << endl;
-}
-
-
-void Foam::fv::fictitiousDomainSource::checkOverlap(const word& when) const
-{
-    if (!(returnReduce(body_->overlap_measure(), sumOp<scalar>()) > 0))
-    {
-        FatalErrorInFunction
-            << "fvOption " << name_ << ": the body " << bodyMeshFile_
-            << " lies entirely outside the fluid domain " << when
-            << exit(FatalError);
-    }
+        << (body_->is_fixed() ? ", fixed" : ", moving") << decrIndent << endl;
 }
 
 
@@ -121,6 +136,11 @@ void Foam::fv::fictitiousDomainSource::copyCellData()
 {
     const std::vector<double>& chi = body_->covered_fraction();
     const std::vector<double> forceDensity = body_->force_density();
+    const std::vector<double>& multiplier = body_->multiplier();
+    const std::vector<double>& solidVelocity = body_->solid_velocity();
+    // Through primitiveFieldRef, so that the field keeps its old-time value
+    // (the last good state fictitiousDomainFoam writes when a step fails).
+    vectorField& multiplierField = multiplier_.primitiveFieldRef();
     forAll(chi_, celli)
     {
         chi_[celli] = chi[celli];
@@ -130,9 +150,23 @@ void Foam::fv::fictitiousDomainSource::copyCellData()
             forceDensity[3*celli + 1],
             forceDensity[3*celli + 2]
         );
+        solidVelocity_[celli] = vector
+        (
+            solidVelocity[3*celli],
+            solidVelocity[3*celli + 1],
+            solidVelocity[3*celli + 2]
+        );
+        multiplierField[celli] = vector
+        (
+            multiplier[3*celli],
+            multiplier[3*celli + 1],
+            multiplier[3*celli + 2]
+        );
     }
     chi_.correctBoundaryConditions();
     forceDensity_.correctBoundaryConditions();
+    solidVelocity_.correctBoundaryConditions();
+    multiplier_.correctBoundaryConditions();
 }
 
 
@@ -175,14 +209,33 @@ void Foam::fv::fictitiousDomainSource::updateMultiplier
                 << totalForce.x() << ',' << totalForce.y() << ','
                 << totalForce.z() << ',' << totalTorque.x() << ','
                 << totalTorque.y() << ',' << totalTorque.z() << ','
-                << violation << endl;
+                << violation;
+            const fsci::fluid::RigidPose& pose = body_->pose();
+            for (const double x : pose.rotation_centre)
+            {
+                forceFile_() << ',' << x;
+            }
+            for (const double x : pose.rotation)
+            {
+                forceFile_() << ',' << x;
+            }
+            forceFile_() << endl;
         }
     }
 
-    if (newTimeStep && !motion_.is_fixed())
+    if (newTimeStep && !body_->is_fixed())
     {
-        body_->move_to(time.value());
-        checkOverlap("at t = " + Foam::name(time.value()));
+        // Processor time, as OpenFOAM's ExecutionTime.
+        const std::clock_t start = std::clock();
+        fictitiousDomainMove(*body_, name_, time.value());
+        overlapCheck_->check(*body_, time.value());
+        if (debug)
+        {
+            Info<< "fictitiousDomainSource " << name_ << ": moved the body "
+                << "(chi and u_s) in "
+                << double(std::clock() - start)/CLOCKS_PER_SEC
+                << " s (CPU)" << endl;
+        }
     }
     copyCellData();
 }
@@ -281,18 +334,6 @@ bool Foam::fv::fictitiousDomainSource::read(const dictionary& dict)
         FatalIOErrorInFunction(coeffs_)
             << "'rho' of fvOption " << name_ << " must be positive, got "
             << rho_ << exit(FatalIOError);
-    }
-
-    motion_ = fsci::fluid::RigidMotion();
-    if (coeffs_.found("motion"))
-    {
-        const dictionary& motion = coeffs_.subDict("motion");
-        motion_.velocity =
-            toArray(motion.lookupOrDefault<vector>("velocity", Zero));
-        motion_.rotation_centre =
-            toArray(motion.lookupOrDefault<vector>("rotationCentre", Zero));
-        motion_.angular_velocity =
-            toArray(motion.lookupOrDefault<vector>("angularVelocity", Zero));
     }
 
     return true;

@@ -31,12 +31,26 @@ Description
       force on the body rho sum(chi lambda V), the torque
       rho sum(chi V (x - x_0) x lambda) about the body's rotation centre x_0
       (moving with its translation; in 2D about the z axis through it) and
-      the largest |U - u_s| over the covered cells (the constraint residual). The row of a time step is
-      written at the start of the next one, when the multiplier update has
-      taken that step's solution in, so the last step of a run has no row.
+      the largest |U - u_s| over the covered cells (the constraint
+      residual), then the body's pose: the rotation centre c(t) (moved with
+      the translation) and the rotation vector int omega dt (axis times
+      angle). The row of a time step is written at the start of the next
+      one, when the multiplier update has taken that step's solution in, so
+      the last step of a run has no row;
+    - volVectorField <name>:solidVelocity (u_s, zero outside the body) at
+      the write times;
+    - volVectorField <name>:multiplier (lambda, m/s^2) at the write times,
+      and read back from the start time when present, so that a restarted
+      run continues with the multiplier it stopped with (the same steps as
+      a run that did not stop, to round-off).
 
     The body is read once; a moving body is moved at every new time step and
-    chi and u_s are recomputed.
+    chi and u_s are recomputed (with `DebugSwitches { fictitiousDomainSource
+    1; }` in controlDict the CPU time of each move is printed). Its velocity and angular velocity are
+    Function1s of time (fictitiousDomainMotion in fictitiousDomainMesh.H):
+    the position integrates the velocity, the rotation is about a fixed axis
+    by the angle int omega dt. A body that leaves the fluid domain is a
+    fatal error (the rule is in fictitiousDomainMesh.H).
 
 Usage
     In system/fvOptions, with libs ("libfictitiousDomain.so") in
@@ -54,11 +68,29 @@ Usage
                                             // kinematic one
         motion                              // optional, default fixed
         {
-            velocity        (0 0 0);        // m/s
+            velocity        (0 0 0);        // m/s, Function1 of time
             rotationCentre  (0 0 0);        // at t = 0
-            angularVelocity (0 0 0);        // rad/s, 2D: z only
+            angularVelocity (0 0 0);        // rad/s, Function1 of time,
+                                            // fixed axis; 2D: z only
         }
     }
+    \endverbatim
+    A plate oscillating along x with u = U cos(omega t), U = 0.1 m/s,
+    omega = 2 pi f, f = 2 Hz (OpenFOAM's sine is a sin(2 pi f (t - t0)) s + l,
+    a cosine for t0 = -1/(4 f)):
+    \verbatim
+        motion
+        {
+            velocity
+            {
+                type        sine;
+                frequency   2;
+                amplitude   1;
+                scale       (0.1 0 0);
+                level       (0 0 0);
+                t0          -0.125;
+            }
+        }
     \endverbatim
     The viscosity nu of the penalty is read from constant/transportProperties.
 
@@ -73,6 +105,7 @@ Usage
 #include "autoPtr.H"
 
 #include "fictitious_domain_body.hpp"
+#include "fictitiousDomainMesh.H"
 
 #include <memory>
 
@@ -91,7 +124,6 @@ class fictitiousDomainSource
     label physicalGroup_;
     scalar penaltyFactor_;
     scalar rho_;
-    fsci::fluid::RigidMotion motion_;
 
     // Kinematic viscosity for the penalty's viscous term.
     scalar viscosity_;
@@ -100,20 +132,22 @@ class fictitiousDomainSource
 
     volScalarField chi_;
     volVectorField forceDensity_;
+    volVectorField solidVelocity_;
+    // Lambda, the body's multiplier, written for a restart.
+    volVectorField multiplier_;
+
+    autoPtr<fictitiousDomainOverlapCheck> overlapCheck_;
 
     // Time index of the last call of addSup: a new index starts a time step.
     label lastTimeIndex_;
 
     autoPtr<OFstream> forceFile_;
 
-    // Fails unless the body overlaps the fluid somewhere (over all ranks).
-    void checkOverlap(const word& when) const;
-
     // The Uzawa step with the latest velocity, the force row, and on a new
     // time step the body's move.
     void updateMultiplier(const volVectorField& U);
 
-    // chi_ and forceDensity_ from the body's current data.
+    // chi_, forceDensity_ and multiplier_ from the body's current data.
     void copyCellData();
 
 public:

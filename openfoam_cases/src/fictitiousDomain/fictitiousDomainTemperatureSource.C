@@ -1,9 +1,10 @@
 #include "fictitiousDomainTemperatureSource.H"
-#include "fictitiousDomainMesh.H"
 
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
 #include "fvmSup.H"
+
+#include <utility>
 
 namespace Foam
 {
@@ -31,10 +32,13 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
     option(sourceName, modelType, dict, mesh),
     bodyMeshFile_(),
     physicalGroup_(-1),
-    bodyTemperature_(0),
+    bodyTemperature_(),
     penaltyFactor_(1e6),
     diffusivity_(0),
+    heatCapacity_(1),
     body_(),
+    overlapCheck_(),
+    nodalTemperatureGiven_(false),
     chi_
     (
         IOobject
@@ -47,7 +51,10 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
         ),
         mesh,
         dimensionedScalar(dimless, Zero)
-    )
+    ),
+    lastTimeIndex_(-1),
+    lastPenalty_(),
+    heatFlowFile_()
 {
     read(dict);
 
@@ -55,18 +62,21 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
     (
         mesh_, name_, "DT", "thermal diffusivity"
     );
-    // A fixed body: only chi is used, computed once.
+    heatCapacity_ = fictitiousDomainHeatCapacity(mesh_);
     body_ = fictitiousDomainBody
     (
         mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_,
-        fsci::fluid::RigidMotion()
+        fictitiousDomainMotion(coeffs_, name_)
     );
-    if (!(returnReduce(body_->overlap_measure(), sumOp<scalar>()) > 0))
-    {
-        FatalErrorInFunction
-            << "fvOption " << name_ << ": the body " << bodyMeshFile_
-            << " lies entirely outside the fluid domain" << exit(FatalError);
-    }
+    const Time& time = mesh_.time();
+    overlapCheck_.reset
+    (
+        new fictitiousDomainOverlapCheck
+        (
+            *body_, name_, bodyMeshFile_, time.value()
+        )
+    );
+    body_->set_uniform_temperature(bodyTemperature_->value(time.value()));
 
     const std::vector<double>& chi = body_->covered_fraction();
     forAll(chi_, celli)
@@ -75,10 +85,40 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
     }
     chi_.correctBoundaryConditions();
 
+    if (Pstream::master())
+    {
+        const fileName directory =
+            time.globalPath()/"postProcessing"/name_/time.timeName();
+        mkDir(directory);
+        heatFlowFile_.reset(new OFstream(directory/"heatFlow.csv"));
+        heatFlowFile_().precision(16);
+        heatFlowFile_() << "time,heat_flow" << nl;
+    }
+
     Info<< incrIndent << indent << "- body " << bodyMeshFile_
         << ": covered volume " << gSum(chi_.primitiveField()*mesh_.V().field())
-        << ", temperature " << bodyTemperature_
-        << ", penalty factor " << penaltyFactor_ << decrIndent << endl;
+        << ", temperature " << bodyTemperature_->value(time.value())
+        << ", penalty factor " << penaltyFactor_
+        << (body_->is_fixed() ? ", fixed" : ", moving") << decrIndent << endl;
+}
+
+
+void Foam::fv::fictitiousDomainTemperatureSource::setNodalTemperature
+(
+    std::vector<double> temperature
+)
+{
+    try
+    {
+        body_->set_nodal_temperature(std::move(temperature));
+    }
+    catch (const fsci::transfer::InputError& error)
+    {
+        FatalErrorInFunction
+            << "fvOption " << name_ << ": " << error.what()
+            << exit(FatalError);
+    }
+    nodalTemperatureGiven_ = true;
 }
 
 
@@ -89,15 +129,54 @@ void Foam::fv::fictitiousDomainTemperatureSource::addSup
 )
 {
     const volScalarField& T = eqn.psi();
-    const std::vector<double> penalty =
-        body_->penalty(penaltyFactor_, mesh_.time().deltaTValue(), diffusivity_);
+    const Time& time = mesh_.time();
+    const bool firstCall = lastTimeIndex_ < 0;
+    const bool newTimeStep = time.timeIndex() != lastTimeIndex_;
+    lastTimeIndex_ = time.timeIndex();
+
+    // On the first call of a time step T is the last step's solution: its
+    // heat flow, with that step's penalty, before the body moves on.
+    if (newTimeStep && !firstCall)
+    {
+        const scalar heatFlow = heatCapacity_*returnReduce
+        (
+            body_->penalty_heat_flow(T.primitiveField().cdata(), lastPenalty_),
+            sumOp<scalar>()
+        );
+        if (heatFlowFile_.valid())
+        {
+            heatFlowFile_()
+                << time.value() - time.deltaTValue() << ',' << heatFlow
+                << endl;
+        }
+    }
+    if (newTimeStep && !body_->is_fixed())
+    {
+        fictitiousDomainMove(*body_, name_, time.value());
+        overlapCheck_->check(*body_, time.value());
+        const std::vector<double>& chi = body_->covered_fraction();
+        forAll(chi_, celli)
+        {
+            chi_[celli] = chi[celli];
+        }
+        chi_.correctBoundaryConditions();
+    }
+    if (!nodalTemperatureGiven_)
+    {
+        body_->set_uniform_temperature(bodyTemperature_->value(time.value()));
+    }
+
+    lastPenalty_ =
+        body_->penalty(penaltyFactor_, time.deltaTValue(), diffusivity_);
+    const std::vector<double>& chi = body_->covered_fraction();
+    const std::vector<double>& solidTemperature = body_->solid_temperature();
 
     volScalarField::Internal implicitCoefficient
     (
         IOobject
         (
             name_ + ":implicitCoefficient",
-            mesh_.time().timeName(),
+            time.timeName(),
             mesh_,
             IOobject::NO_READ,
             IOobject::NO_WRITE,
@@ -106,19 +185,28 @@ void Foam::fv::fictitiousDomainTemperatureSource::addSup
         mesh_,
         dimensionedScalar(dimless/dimTime, Zero)
     );
+    volScalarField::Internal explicitPart
+    (
+        IOobject
+        (
+            name_ + ":explicitPart",
+            time.timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(T.dimensions()/dimTime, Zero)
+    );
     forAll(implicitCoefficient, celli)
     {
-        implicitCoefficient[celli] = penalty[celli]*chi_[celli];
+        implicitCoefficient[celli] = lastPenalty_[celli]*chi[celli];
+        explicitPart[celli] = implicitCoefficient[celli]*solidTemperature[celli];
     }
-    const dimensionedScalar bodyTemperature
-    (
-        "bodyTemperature",
-        T.dimensions(),
-        bodyTemperature_
-    );
 
     // S = r chi T_s - r chi T on the right-hand side.
-    eqn += implicitCoefficient*bodyTemperature;
+    eqn += explicitPart;
     eqn -= fvm::Sp(implicitCoefficient, T);
 }
 
@@ -141,7 +229,13 @@ bool Foam::fv::fictitiousDomainTemperatureSource::read(const dictionary& dict)
         bodyMeshFile_ = mesh_.time().globalPath()/bodyMeshFile_;
     }
     physicalGroup_ = coeffs_.lookupOrDefault<label>("physicalGroup", -1);
-    bodyTemperature_ = coeffs_.get<scalar>("temperature");
+    if (!coeffs_.found("temperature"))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'temperature' (the body's temperature, a Function1 of "
+            << "time) not found in fvOption " << name_ << exit(FatalIOError);
+    }
+    bodyTemperature_ = Function1<scalar>::New("temperature", coeffs_);
 
     penaltyFactor_ = coeffs_.lookupOrDefault<scalar>("penaltyFactor", 1e6);
     if (!(penaltyFactor_ > 0))

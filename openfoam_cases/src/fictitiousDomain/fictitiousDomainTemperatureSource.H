@@ -9,11 +9,17 @@ Description
     immersed body given as a gmsh mesh: the temperature counterpart of
     fictitiousDomainSource, with the covered fraction chi from the same
     fsci::fluid::FictitiousDomainBody (transfer_lib's exact L2 projection).
-    T_s is one constant per body, from the dictionary.
+
+    The body moves like fictitiousDomainSource's (the same `motion` block,
+    read by the same fictitiousDomainMotion, and the same rule for leaving
+    the domain). Its temperature is `temperature`, a Function1 of time (a
+    number as before), uniform over the body; a coupled solid hands its nodal
+    temperatures to setNodalTemperature instead, and T_s,c is then their L2
+    projection, the mean over the covered part of each cell.
 
     Kinematic form (the energy equation divided by rho c, as
-    scalarTransportFoam solves it with DT = k/(rho c)): the source on the
-    right-hand side of TEqn == fvOptions(T) is
+    scalarTransportFoam and fictitiousDomainFoam solve it, DT = k/(rho c)):
+    the source on the right-hand side of TEqn == fvOptions(T) is
         S = -r chi (T - T_s)
     added as the implicit part -fvm::Sp(r chi, T) and the explicit part
     r chi T_s, with the penalty
@@ -29,8 +35,15 @@ Description
     diagonal then dominates the matrix, which the linear solvers take
     without trouble.
 
+    Reaction: the heat flow from the body into the fluid is the penalty
+    source integrated, Q = rho c sum_c V_c r_c chi_c (T_s,c - T_c) (W; with
+    rho and Cp from constant/transportProperties, else rho c = 1 and Q in
+    K m^3/s). Written per time step to
+    postProcessing/<name>/<startTime>/heatFlow.csv (time,heat_flow) at the
+    start of the next step, like the force of fictitiousDomainSource: the
+    last step of a run has no row.
+
     Written: the volField <name>:chi (covered fraction) at the write times.
-    The body is fixed.
 
 Usage
     In system/fvOptions, with libs ("libfictitiousDomain.so") in
@@ -42,12 +55,14 @@ Usage
         fields          (T);                // optional, default (T)
         bodyMesh        "constant/hot.msh"; // relative to the case
         physicalGroup   1;                  // optional: only this group
-        temperature     350;                // T_s of the body
+        temperature     350;                // T_s, K: Function1 of time
         penaltyFactor   1e6;                // optional, default 1e6
+        motion          { ... }             // optional, as for
+                                            // fictitiousDomainSource
     }
     \endverbatim
     The diffusivity DT of the penalty is read from
-    constant/transportProperties.
+    constant/transportProperties (DT, or k/(rho Cp)).
 
 \*---------------------------------------------------------------------------*/
 
@@ -56,10 +71,15 @@ Usage
 
 #include "fvOption.H"
 #include "volFields.H"
+#include "Function1.H"
+#include "OFstream.H"
+#include "autoPtr.H"
 
 #include "fictitious_domain_body.hpp"
+#include "fictitiousDomainMesh.H"
 
 #include <memory>
+#include <vector>
 
 namespace Foam
 {
@@ -74,15 +94,29 @@ class fictitiousDomainTemperatureSource
     fileName bodyMeshFile_;
     // Physical group of the body's cells in the gmsh file, -1 for all cells.
     label physicalGroup_;
-    scalar bodyTemperature_;
+    autoPtr<Function1<scalar>> bodyTemperature_;
     scalar penaltyFactor_;
 
     // Thermal diffusivity k/(rho c) for the penalty's diffusive term.
     scalar diffusivity_;
+    // rho c for the heat flow in watts.
+    scalar heatCapacity_;
 
     std::unique_ptr<fsci::fluid::FictitiousDomainBody> body_;
+    autoPtr<fictitiousDomainOverlapCheck> overlapCheck_;
+
+    // Set by setNodalTemperature: the body's temperature is no longer the
+    // dictionary's.
+    bool nodalTemperatureGiven_;
 
     volScalarField chi_;
+
+    // Time index of the last call of addSup: a new index starts a time step.
+    label lastTimeIndex_;
+    // The penalty of the last call, for the heat flow of its step.
+    std::vector<double> lastPenalty_;
+
+    autoPtr<OFstream> heatFlowFile_;
 
 public:
 
@@ -101,6 +135,10 @@ public:
         const fictitiousDomainTemperatureSource&
     ) = delete;
     void operator=(const fictitiousDomainTemperatureSource&) = delete;
+
+    // The coupler's entry: one temperature per node of the body mesh (K),
+    // used from now on instead of `temperature`.
+    void setNodalTemperature(std::vector<double> temperature);
 
     // Kinematic energy equation (divided by rho c).
     virtual void addSup(fvMatrix<scalar>& eqn, const label fieldi);

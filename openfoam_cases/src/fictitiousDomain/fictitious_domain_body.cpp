@@ -50,34 +50,122 @@ namespace fsci::fluid
     constexpr double covered_fraction_tolerance = 1e-9;
   } // namespace
 
+  Vector
+  integrate(const VectorFunction &f, const double a, const double b)
+  {
+    if (!f || a == b)
+      return {};
+    // 5-point Gauss-Legendre on [0, 1].
+    static constexpr std::array<double, 5> nodes{0.046910077030668,
+                                                 0.230765344947158,
+                                                 0.5,
+                                                 0.769234655052842,
+                                                 0.953089922969332};
+    static constexpr std::array<double, 5> weights{0.118463442528095,
+                                                   0.239314335249683,
+                                                   0.284444444444444,
+                                                   0.239314335249683,
+                                                   0.118463442528095};
+    struct Panel
+    {
+      Vector integral;
+      double scale; // (width) max |f| at the nodes
+    };
+    const auto panel = [&f](const double left, const double right) {
+      Panel  result{{}, 0.0};
+      double largest = 0.0;
+      for (std::size_t i = 0; i < nodes.size(); ++i)
+        {
+          const Vector value = f(left + nodes[i] * (right - left));
+          for (int d = 0; d < 3; ++d)
+            result.integral[d] += weights[i] * (right - left) * value[d];
+          largest = std::max(largest, norm(value));
+        }
+      result.scale = std::abs(right - left) * largest;
+      return result;
+    };
+    // The nodes and weights above have 15 digits: 1e-13 of the scale is
+    // what the rule can promise.
+    constexpr double relative_tolerance = 1e-13;
+    constexpr int    deepest            = 40;
+    const std::function<Vector(double, double, const Panel &, int)> refine =
+      [&](const double left,
+          const double right,
+          const Panel &whole,
+          const int    depth) -> Vector {
+      const double middle = 0.5 * (left + right);
+      const Panel  lower = panel(left, middle), upper = panel(middle, right);
+      Vector       halves;
+      double       difference = 0.0;
+      for (int d = 0; d < 3; ++d)
+        {
+          halves[d] = lower.integral[d] + upper.integral[d];
+          difference =
+            std::max(difference, std::abs(halves[d] - whole.integral[d]));
+        }
+      const double scale = std::max({whole.scale, lower.scale + upper.scale});
+      if (difference <= relative_tolerance * scale || depth >= deepest)
+        return halves;
+      const Vector l = refine(left, middle, lower, depth + 1);
+      const Vector u = refine(middle, right, upper, depth + 1);
+      return {l[0] + u[0], l[1] + u[1], l[2] + u[2]};
+    };
+    // Eight panels to start with, so that a function that vanishes at the
+    // first panel's nodes (a sine over whole periods) is not taken for zero.
+    constexpr int first_panels = 8;
+    Vector        total{};
+    for (int i = 0; i < first_panels; ++i)
+      {
+        const double left  = a + (b - a) * i / first_panels;
+        const double right = a + (b - a) * (i + 1) / first_panels;
+        const Vector part  = refine(left, right, panel(left, right), 0);
+        for (int d = 0; d < 3; ++d)
+          total[d] += part[d];
+      }
+    return total;
+  }
+
+  RigidMotion
+  RigidMotion::constant(const Vector &velocity,
+                        const Vector &rotation_centre,
+                        const Vector &angular_velocity)
+  {
+    RigidMotion motion;
+    motion.rotation_centre = rotation_centre;
+    if (norm(velocity) != 0.0)
+      motion.velocity = [velocity](double) { return velocity; };
+    if (norm(angular_velocity) != 0.0)
+      motion.angular_velocity = [angular_velocity](double) {
+        return angular_velocity;
+      };
+    return motion;
+  }
+
   bool
   RigidMotion::is_fixed() const
   {
-    return norm(velocity) == 0.0 && norm(angular_velocity) == 0.0;
+    return !velocity && !angular_velocity;
   }
 
   Vector
-  RigidMotion::position(const Vector &reference, const double time) const
+  RigidPose::position(const Vector &reference,
+                      const Vector &reference_centre) const
   {
-    const Vector relative{reference[0] - rotation_centre[0],
-                          reference[1] - rotation_centre[1],
-                          reference[2] - rotation_centre[2]};
-    const Vector rotated = rotate(relative,
-                                  {angular_velocity[0] * time,
-                                   angular_velocity[1] * time,
-                                   angular_velocity[2] * time});
-    Vector       result;
-    for (int d = 0; d < 3; ++d)
-      result[d] = rotation_centre[d] + velocity[d] * time + rotated[d];
-    return result;
+    const Vector relative{reference[0] - reference_centre[0],
+                          reference[1] - reference_centre[1],
+                          reference[2] - reference_centre[2]};
+    const Vector rotated = rotate(relative, rotation);
+    return {rotation_centre[0] + rotated[0],
+            rotation_centre[1] + rotated[1],
+            rotation_centre[2] + rotated[2]};
   }
 
   Vector
-  RigidMotion::velocity_at(const Vector &current, const double time) const
+  RigidPose::velocity_at(const Vector &current) const
   {
-    Vector arm;
-    for (int d = 0; d < 3; ++d)
-      arm[d] = current[d] - (rotation_centre[d] + velocity[d] * time);
+    const Vector arm{current[0] - rotation_centre[0],
+                     current[1] - rotation_centre[1],
+                     current[2] - rotation_centre[2]};
     const Vector rotational = cross(angular_velocity, arm);
     return {velocity[0] + rotational[0],
             velocity[1] + rotational[1],
@@ -93,23 +181,15 @@ namespace fsci::fluid
     const double                    time,
     const int                       threads)
       : reference_body(std::move(body))
-      , motion(motion_)
+      , motion(std::move(motion_))
       , volumes(std::move(cell_volumes))
       , centres(std::move(cell_centres))
-      , current_time(time)
   {
     const std::string &body_name = reference_body.name;
     if (reference_body.dim != fluid.dim)
       throw transfer::InputError(
         body_name + ": the body mesh is " + std::to_string(reference_body.dim) +
         "D but the fluid mesh is " + std::to_string(fluid.dim) + "D");
-    if (fluid.dim == 2 &&
-        (motion.velocity[2] != 0.0 || motion.angular_velocity[0] != 0.0 ||
-         motion.angular_velocity[1] != 0.0))
-      throw transfer::InputError(
-        body_name +
-        ": a 2D body moves in the xy plane only (velocity z and angular "
-        "velocity x, y must be 0)");
     if (static_cast<transfer::Index>(volumes.size()) != fluid.n_cells())
       throw transfer::InputError(
         fluid.name + ": " + std::to_string(volumes.size()) +
@@ -120,24 +200,80 @@ namespace fsci::fluid
         " cell centre coordinates for " + std::to_string(fluid.n_cells()) +
         " cells (3 each)");
 
-    const std::vector<double> measures =
-      transfer::cell_measures(fluid, threads);
+    measures = transfer::cell_measures(fluid, threads);
     characteristic_length.resize(measures.size());
     for (std::size_t c = 0; c < measures.size(); ++c)
       characteristic_length[c] = std::pow(measures[c], 1.0 / fluid.dim);
 
+    current_pose = pose_at(time);
     transfer::ProjectionOptions options;
     options.threads                        = threads;
     transfer::FiniteElementMesh moved_body = reference_body;
-    moved_body.points                      = moved_points(time);
+    moved_body.points                      = moved_points(current_pose);
     projection.emplace(
       transfer::L2Projection::nodal_to_cellwise(moved_body, fluid, options));
+    measure =
+      projection->overlap_measure() + projection->uncovered_source_measure();
     lambda.assign(3 * volumes.size(), 0.0);
     recompute_cell_data();
   }
 
+  RigidPose
+  FictitiousDomainBody::pose_at(const double time) const
+  {
+    RigidPose pose;
+    pose.time = time;
+    // Integrate on from the current pose when moving forward (one time step
+    // of quadrature per move), from 0 otherwise (the first pose, a restart).
+    const bool   onward       = projection && time >= current_pose.time;
+    const double start        = onward ? current_pose.time : 0.0;
+    const Vector displacement = integrate(motion.velocity, start, time);
+    const Vector rotation     = integrate(motion.angular_velocity, start, time);
+    for (int d = 0; d < 3; ++d)
+      {
+        pose.displacement[d] =
+          (onward ? current_pose.displacement[d] : 0.0) + displacement[d];
+        pose.rotation[d] =
+          (onward ? current_pose.rotation[d] : 0.0) + rotation[d];
+        pose.rotation_centre[d] =
+          motion.rotation_centre[d] + pose.displacement[d];
+      }
+    if (motion.velocity)
+      pose.velocity = motion.velocity(time);
+    if (motion.angular_velocity)
+      pose.angular_velocity = motion.angular_velocity(time);
+
+    const std::string &body_name = reference_body.name;
+    std::ostringstream time_text;
+    time_text << " (at t = " << time << ")";
+    if (reference_body.dim == 2 &&
+        (pose.velocity[2] != 0.0 || pose.angular_velocity[0] != 0.0 ||
+         pose.angular_velocity[1] != 0.0))
+      throw transfer::InputError(
+        body_name +
+        ": a 2D body moves in the xy plane only (velocity z and angular "
+        "velocity x, y must be 0)" +
+        time_text.str());
+    // The angle int omega dt is the rotation only about a fixed axis.
+    const double speed = norm(pose.angular_velocity);
+    if (speed > 0.0)
+      {
+        if (norm(rotation_axis) == 0.0)
+          for (int d = 0; d < 3; ++d)
+            rotation_axis[d] = pose.angular_velocity[d] / speed;
+        else if (norm(cross(rotation_axis, pose.angular_velocity)) >
+                 1e-12 * speed)
+          throw transfer::InputError(
+            body_name +
+            ": the angular velocity must keep its axis (rotation about a "
+            "fixed axis)" +
+            time_text.str());
+      }
+    return pose;
+  }
+
   std::vector<double>
-  FictitiousDomainBody::moved_points(const double time) const
+  FictitiousDomainBody::moved_points(const RigidPose &pose) const
   {
     const int           dim = reference_body.dim;
     std::vector<double> points(reference_body.points.size());
@@ -146,7 +282,7 @@ namespace fsci::fluid
         Vector reference{};
         for (int d = 0; d < dim; ++d)
           reference[d] = reference_body.points[dim * node + d];
-        const Vector moved = motion.position(reference, time);
+        const Vector moved = pose.position(reference, motion.rotation_centre);
         for (int d = 0; d < dim; ++d)
           points[dim * node + d] = moved[d];
       }
@@ -155,7 +291,7 @@ namespace fsci::fluid
 
   std::vector<double>
   FictitiousDomainBody::nodal_velocities(const std::vector<double> &points,
-                                         const double               time) const
+                                         const RigidPose           &pose) const
   {
     const int           dim = reference_body.dim;
     std::vector<double> velocities(points.size());
@@ -164,7 +300,7 @@ namespace fsci::fluid
         Vector current{};
         for (int d = 0; d < dim; ++d)
           current[d] = points[dim * node + d];
-        const Vector velocity = motion.velocity_at(current, time);
+        const Vector velocity = pose.velocity_at(current);
         for (int d = 0; d < dim; ++d)
           velocities[dim * node + d] = velocity[d];
       }
@@ -174,9 +310,13 @@ namespace fsci::fluid
   void
   FictitiousDomainBody::recompute_cell_data()
   {
-    chi = projection->covered_fraction();
+    // D_c / |c| unclamped (covered_fraction() clamps to [0, 1]), so that
+    // an overlapping body mesh shows as chi > 1.
+    const std::vector<double> &covered_measure = projection->diagonal();
+    chi.resize(measures.size());
     for (std::size_t c = 0; c < chi.size(); ++c)
       {
+        chi[c] = covered_measure[c] / measures[c];
         if (chi[c] < -covered_fraction_tolerance ||
             chi[c] > 1.0 + covered_fraction_tolerance)
           {
@@ -197,45 +337,94 @@ namespace fsci::fluid
 
     const int dim = reference_body.dim;
     solid_cell_velocity.assign(3 * chi.size(), 0.0);
+    recompute_temperature();
     if (motion.is_fixed())
       return;
     const std::vector<double> velocity_per_cell = projection->apply(
-      nodal_velocities(moved_points(current_time), current_time), dim);
+      nodal_velocities(moved_points(current_pose), current_pose), dim);
     for (std::size_t c = 0; c < chi.size(); ++c)
       for (int d = 0; d < dim; ++d)
         solid_cell_velocity[3 * c + d] = velocity_per_cell[dim * c + d];
   }
 
   void
+  FictitiousDomainBody::recompute_temperature()
+  {
+    if (nodal_temperature.empty())
+      {
+        solid_cell_temperature.assign(chi.size(), 0.0);
+        for (std::size_t c = 0; c < chi.size(); ++c)
+          if (chi[c] > 0.0)
+            solid_cell_temperature[c] = uniform_temperature;
+        return;
+      }
+    solid_cell_temperature = projection->apply(nodal_temperature, 1);
+  }
+
+  void
+  FictitiousDomainBody::set_uniform_temperature(const double temperature)
+  {
+    uniform_temperature = temperature;
+    nodal_temperature.clear();
+    recompute_temperature();
+  }
+
+  void
+  FictitiousDomainBody::set_nodal_temperature(std::vector<double> temperature)
+  {
+    if (static_cast<transfer::Index>(temperature.size()) !=
+        reference_body.n_nodes())
+      throw transfer::InputError(
+        reference_body.name + ": " + std::to_string(temperature.size()) +
+        " nodal temperatures for " + std::to_string(reference_body.n_nodes()) +
+        " nodes");
+    nodal_temperature = std::move(temperature);
+    recompute_temperature();
+  }
+
+  double
+  FictitiousDomainBody::penalty_heat_flow(
+    const double              *fluid_temperature,
+    const std::vector<double> &penalty) const
+  {
+    double total = 0.0;
+    for (std::size_t c = 0; c < chi.size(); ++c)
+      if (chi[c] > 0.0)
+        total += volumes[c] * penalty[c] * chi[c] *
+                 (solid_cell_temperature[c] - fluid_temperature[c]);
+    return total;
+  }
+
+  void
   FictitiousDomainBody::move_to(const double time)
   {
-    if (motion.is_fixed() || time == current_time)
+    if (motion.is_fixed() || time == current_pose.time)
       return;
-    current_time = time;
-    projection->update_points(moved_points(time));
+    current_pose = pose_at(time);
+    projection->update_points(moved_points(current_pose));
     recompute_cell_data();
   }
 
   std::vector<double>
   FictitiousDomainBody::penalty(const double penalty_factor,
                                 const double time_step,
-                                const double viscosity) const
+                                const double diffusivity) const
   {
-    if (!(penalty_factor > 0.0) || !(time_step > 0.0) || !(viscosity >= 0.0))
+    if (!(penalty_factor > 0.0) || !(time_step > 0.0) || !(diffusivity >= 0.0))
       {
         std::ostringstream message;
         message << reference_body.name
                 << ": the penalty needs a positive factor, a positive time "
-                   "step and a non-negative viscosity (got factor "
+                   "step and a non-negative diffusivity (got factor "
                 << penalty_factor << ", time step " << time_step
-                << ", viscosity " << viscosity << ")";
+                << ", diffusivity " << diffusivity << ")";
         throw transfer::InputError(message.str());
       }
     std::vector<double> result(characteristic_length.size());
     for (std::size_t c = 0; c < result.size(); ++c)
       result[c] = penalty_factor *
-                  (1.0 / time_step + viscosity / (characteristic_length[c] *
-                                                  characteristic_length[c]));
+                  (1.0 / time_step + diffusivity / (characteristic_length[c] *
+                                                    characteristic_length[c]));
     return result;
   }
 
@@ -257,6 +446,14 @@ namespace fsci::fluid
           lambda[3 * c + d] += penalty[c] * violation[d];
       }
     return largest_violation;
+  }
+
+  void
+  FictitiousDomainBody::set_multiplier(const double *multiplier)
+  {
+    for (std::size_t c = 0; c < chi.size(); ++c)
+      for (int d = 0; d < 3; ++d)
+        lambda[3 * c + d] = chi[c] > 0.0 ? multiplier[3 * c + d] : 0.0;
   }
 
   std::vector<double>
@@ -282,11 +479,9 @@ namespace fsci::fluid
   Vector
   FictitiousDomainBody::total_torque() const
   {
-    const int dim = reference_body.dim;
-    Vector    centre;
-    for (int d = 0; d < 3; ++d)
-      centre[d] = motion.rotation_centre[d] + motion.velocity[d] * current_time;
-    Vector total{};
+    const int     dim    = reference_body.dim;
+    const Vector &centre = current_pose.rotation_centre;
+    Vector        total{};
     for (std::size_t c = 0; c < chi.size(); ++c)
       {
         if (chi[c] == 0.0)

@@ -1,6 +1,10 @@
-// The solver-independent half of the fictitious-domain momentum source: one
-// immersed body seen from the fluid mesh. No OpenFOAM type appears here, so
-// that the same logic serves the fvOption, the coupler and tests.
+// The solver-independent half of the fictitious-domain momentum and
+// temperature sources: one immersed body seen from the fluid mesh. No
+// OpenFOAM type appears here, so that the same logic serves the fvOptions,
+// the coupler and tests. The body moves rigidly with a velocity and an
+// angular velocity given as functions of time (RigidMotion; its pose is
+// their integral, by adaptive quadrature), and carries a temperature, one
+// value or one per node (projected onto the cells like the velocity).
 //
 // Notation (per fluid cell c, kinematic form, i.e. the momentum equation
 // divided by the fluid density rho):
@@ -36,6 +40,11 @@
 // 1e-8 after 300. alpha = 1 is the default a user can leave alone; a larger
 // alpha converges faster per step at the price of a stiffer momentum matrix.
 //
+// Temperature. The temperature source holds T = T_s,c with the plain
+// penalty r_c chi_c (T_s,c - T_c) (r with the thermal diffusivity in place of
+// nu); its integral sum_c V_c r_c chi_c (T_s,c - T_c) is the heat the body
+// gives the fluid (penalty_heat_flow, kinematic: times rho c for watts).
+//
 // Reaction. The fluid exerts on the body the force density chi_c lambda_c
 // (per unit volume of cell, kinematic; times rho for a force), so the total
 // force on the body is F = rho sum_c chi_c lambda_c V_c, evaluated right after
@@ -47,6 +56,7 @@
 #include "transfer_lib/projection/l2_projection.hpp"
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,24 +65,60 @@ namespace fsci::fluid
 {
   using Vector = std::array<double, 3>;
 
+  // A vector-valued function of time (s -> SI units); empty means zero.
+  using VectorFunction = std::function<Vector(double)>;
+
+  // int_a^b f(t) dt by adaptive Gauss-Legendre quadrature (5 points per
+  // panel, halved until the two estimates agree to 1e-13 of the panel's
+  // scale): exact for the polynomials of degree <= 9, and for smooth
+  // functions (sine) or piecewise linear ones (tables) accurate to round-off
+  // at a few panels per period or per kink.
+  Vector
+  integrate(const VectorFunction &f, double a, double b);
+
   // Rigid motion of a prescribed body relative to its mesh (the position at
-  // t = 0): translation with a constant velocity and rotation with a constant
-  // angular velocity about a centre that moves with the translation. In 2D
-  // only rotation about z is possible (the x and y components must be zero).
+  // t = 0): translation with the velocity v(t) and rotation about a fixed
+  // axis with the angular velocity omega(t) (its direction must not change,
+  // its magnitude and sign may), about a centre that moves with the
+  // translation:
+  //   c(t)     = c_0 + int_0^t v dt
+  //   x(X, t)  = c(t) + R(int_0^t omega dt) (X - c_0)
+  //   u(x, t)  = v(t) + omega(t) x (x - c(t))
+  // where R(theta) is the rotation by |theta| about theta (exact for a fixed
+  // axis, since rotations about one axis commute). In 2D only rotation about
+  // z is possible (the x and y components must be zero).
   struct RigidMotion
   {
-    Vector velocity{};         // m/s
-    Vector rotation_centre{};  // at t = 0
-    Vector angular_velocity{}; // rad/s
+    VectorFunction velocity;          // m/s; empty: no translation
+    Vector         rotation_centre{}; // c_0, at t = 0
+    VectorFunction angular_velocity;  // rad/s; empty: no rotation
+
+    // Constant velocities (the classic prescribed motion).
+    static RigidMotion
+    constant(const Vector &velocity,
+             const Vector &rotation_centre,
+             const Vector &angular_velocity);
 
     bool
     is_fixed() const;
-    // Where the material point at reference position `reference` is at time t.
+  };
+
+  // Where a rigid motion has taken the body at time t.
+  struct RigidPose
+  {
+    double time = 0;
+    Vector displacement{};     // int_0^t v dt
+    Vector rotation{};         // int_0^t omega dt (axis times angle)
+    Vector velocity{};         // v(t)
+    Vector angular_velocity{}; // omega(t)
+    Vector rotation_centre{};  // c(t) = c_0 + displacement
+
+    // x(X, t) for the reference position X.
     Vector
-    position(const Vector &reference, double time) const;
-    // Velocity of the material point that is at `current` at time t.
+    position(const Vector &reference, const Vector &reference_centre) const;
+    // u(x, t) of the material point at x.
     Vector
-    velocity_at(const Vector &current, double time) const;
+    velocity_at(const Vector &current) const;
   };
 
   class FictitiousDomainBody
@@ -83,7 +129,8 @@ namespace fsci::fluid
     // `cell_volumes` and `cell_centres` (3 coordinates per cell) the
     // solver's volume and centre of every fluid cell (in 2D the volume is
     // the polygon's area times the thickness), used for the total force and
-    // torque.
+    // torque. The body starts at time `time` (a restart: its pose is the
+    // motion integrated from 0).
     // Throws transfer::InputError (naming the body mesh) when the dimensions
     // differ, the motion is not planar in 2D, or the covered fraction leaves
     // [0, 1] (an overlapping or inverted body mesh). A body outside this
@@ -97,8 +144,11 @@ namespace fsci::fluid
                          double                          time,
                          int                             threads = 1);
 
-    // Moves the body to time t and recomputes chi and u_s; a fixed body is
-    // left as it is.
+    // Moves the body to time t and recomputes chi, u_s and T_s; a fixed body
+    // is left as it is. The pose integrates the motion from the last time
+    // the body was moved to (from 0 when t is earlier). Throws
+    // transfer::InputError when the motion is not planar in 2D or its
+    // rotation axis turns.
     void
     move_to(double time);
 
@@ -108,10 +158,16 @@ namespace fsci::fluid
     double
     update_multiplier(const double              *fluid_velocity,
                       const std::vector<double> &penalty);
+    // Overwrites the multiplier (3 components per cell), e.g. with the one a
+    // restarted run reads from its start time; zero in uncovered cells.
+    void
+    set_multiplier(const double *multiplier);
 
-    // r_c = alpha (1/dt + nu/h_c^2), see the top of this file.
+    // r_c = alpha (1/dt + D/h_c^2), see the top of this file; D is the
+    // kinematic viscosity for the momentum, the thermal diffusivity for the
+    // temperature.
     std::vector<double>
-    penalty(double penalty_factor, double time_step, double viscosity) const;
+    penalty(double penalty_factor, double time_step, double diffusivity) const;
 
     // chi_c lambda_c, 3 components per cell.
     std::vector<double>
@@ -124,6 +180,28 @@ namespace fsci::fluid
     // arms lie in the xy plane, so only the z component is non-zero.
     Vector
     total_torque() const;
+
+    // The body's temperature: one value for the whole body (a prescribed
+    // body) or one per node of the body mesh (a coupled solid), projected
+    // onto the fluid cells with the same L2 projection as the velocity: T_s,c
+    // is the mean of the nodal field over the covered part of cell c. Throws
+    // transfer::InputError when the number of values is not the number of
+    // nodes.
+    void
+    set_uniform_temperature(double temperature);
+    void
+    set_nodal_temperature(std::vector<double> temperature);
+    // T_s per cell, 0 in uncovered cells.
+    const std::vector<double> &
+    solid_temperature() const
+    {
+      return solid_cell_temperature;
+    }
+    // The penalty's heat flow into the fluid, sum_c V_c r_c chi_c
+    // (T_s,c - T_c) (kinematic, K m^3/s: times rho c for watts).
+    double
+    penalty_heat_flow(const double              *fluid_temperature,
+                      const std::vector<double> &penalty) const;
 
     const std::vector<double> &
     covered_fraction() const
@@ -147,27 +225,55 @@ namespace fsci::fluid
     {
       return reference_body.name;
     }
+    const RigidPose &
+    pose() const
+    {
+      return current_pose;
+    }
+    bool
+    is_fixed() const
+    {
+      return motion.is_fixed();
+    }
     // Measure of the overlap of the body and these fluid cells (area in 2D).
     double
     overlap_measure() const;
+    // Measure of the whole body (area in 2D), wherever it is.
+    double
+    body_measure() const
+    {
+      return measure;
+    }
 
   private:
     void
     recompute_cell_data();
+    void
+    recompute_temperature();
+    RigidPose
+    pose_at(double time) const;
     std::vector<double>
-    moved_points(double time) const;
+    moved_points(const RigidPose &pose) const;
     std::vector<double>
-    nodal_velocities(const std::vector<double> &points, double time) const;
+    nodal_velocities(const std::vector<double> &points,
+                     const RigidPose           &pose) const;
 
     transfer::FiniteElementMesh           reference_body;
     RigidMotion                           motion;
     std::vector<double>                   volumes;
     std::vector<double>                   centres;
+    std::vector<double>                   measures; // |c| of the fluid cells
     std::vector<double>                   characteristic_length;
     std::optional<transfer::L2Projection> projection;
-    double                                current_time;
-    std::vector<double>                   chi;
-    std::vector<double>                   solid_cell_velocity;
-    std::vector<double>                   lambda;
+    RigidPose                             current_pose;
+    double                                measure = 0;
+    // The direction of the first non-zero angular velocity: the fixed axis.
+    mutable Vector      rotation_axis{};
+    std::vector<double> chi;
+    std::vector<double> solid_cell_velocity;
+    std::vector<double> lambda;
+    double              uniform_temperature = 0;
+    std::vector<double> nodal_temperature;
+    std::vector<double> solid_cell_temperature;
   };
 } // namespace fsci::fluid

@@ -4,21 +4,33 @@
 Description
     Transient incompressible laminar (or turbulent) flow with immersed
     bodies, on a static mesh: the PIMPLE algorithm of OpenFOAM's pimpleFoam
-    (v1912) plus an optional temperature equation in kinematic form,
-        dT/dt + u . grad(T) - DT laplacian(T) = fvOptions(T),
-    i.e. rho c (dT/dt + u . grad(T)) - k laplacian(T) = rho c fvOptions(T)
-    with DT = k/(rho c). The immersed bodies are fvOptions of
-    libfictitiousDomain.so: fictitiousDomainSource on U and
+    (v1912) plus an optional temperature equation
+        rho c (dT/dt + u . grad(T)) - k laplacian(T) = S [+ 2 mu D:D],
+    solved divided by rho c (DT = k/(rho c); the fvOptions on T give
+    S/(rho c)), the bracket being the optional viscous dissipation
+    sigma:grad(u) with D = symm(grad(u)) and mu = rho nu. The immersed bodies
+    are fvOptions of libfictitiousDomain.so: fictitiousDomainSource on U and
     fictitiousDomainTemperatureSource on T.
 
-    In constant/transportProperties, besides the viscosity model:
+    In constant/transportProperties, besides the viscosity model (SI units;
+    a missing or non-positive coefficient is an error naming the file and
+    the key, before the time loop):
     \verbatim
         solveTemperature    yes;    // optional, default no
-        DT                  1e-5;   // m^2/s, needed when solveTemperature
+        rho                 1000;   // kg/m^3     } needed when
+        Cp                  4180;   // J/(kg K)   } solveTemperature
+        k                   0.6;    // W/(m K)    } is on
+        viscousDissipation  no;     // optional, default no
     \endverbatim
     With solveTemperature off the solver computes what pimpleFoam computes
     on a static mesh without MRF zones. With it on, T is solved once per
     outer iteration, after the pressure corrections, with their flux.
+
+    Checked before the time loop: nu > 0 and deltaT > 0. Checked after every
+    time step: finite fields and residuals and the optional stabilityLimits
+    of controlDict; a failed step ends the run with the last good state
+    written, one line "fictitiousDomainFoam: unstable at time <t>: <reason>"
+    and exit code 3 (stabilityMonitor.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -27,6 +39,8 @@ Description
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "sigFpe.H"
+#include "stabilityMonitor.H"
 
 int main(int argc, char *argv[])
 {
@@ -51,6 +65,21 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
+    if (!(runTime.deltaTValue() > 0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "'deltaT' must be positive, got " << runTime.deltaTValue()
+            << exit(FatalIOError);
+    }
+
+    // The pressure keeps its old-time value too, for the last good state.
+    p.oldTime();
+    stabilityMonitor stability(runTime, mesh);
+    const volScalarField* temperatureField =
+        solveTemperature ? temperature.get() : nullptr;
+    // NaN must reach the stability check instead of aborting the run.
+    sigFpe::unset();
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -59,6 +88,7 @@ int main(int argc, char *argv[])
         #include "CourantNo.H"
         #include "setDeltaT.H"
 
+        stability.startStep(runTime);
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
@@ -72,20 +102,25 @@ int main(int argc, char *argv[])
             // fvOptions refresh themselves (they move the body and update
             // the multiplier when the equation asks for their source);
             // fvOptions.correct(U) is the call through which a coupled
-            // solid's data will be handed to them.
+            // solid's data will be handed to them (its nodal temperatures
+            // through fictitiousDomainTemperatureSource::
+            // setNodalTemperature).
             fvOptions.correct(U);
             // ---------------------------------------------------------------
 
             #include "UEqn.H"
+            stability.stopIfNonFinite(runTime, U, p, temperatureField);
 
             while (pimple.correct())
             {
                 #include "pEqn.H"
+                stability.stopIfNonFinite(runTime, U, p, temperatureField);
             }
 
             if (solveTemperature)
             {
                 #include "TEqn.H"
+                stability.stopIfNonFinite(runTime, U, p, temperatureField);
             }
 
             if (pimple.turbCorr())
@@ -94,6 +129,8 @@ int main(int argc, char *argv[])
                 turbulence->correct();
             }
         }
+
+        stability.stopIfUnstable(runTime, U, p, temperatureField);
 
         runTime.write();
 

@@ -1,0 +1,189 @@
+// FictitiousDomainBody's time functions and temperature without OpenFOAM:
+// the adaptive quadrature behind the pose of a moving body, the pose of a
+// rotation about a fixed axis, and the projection of a nodal body
+// temperature onto the fluid cells (the coupler's entry), each against a
+// closed form.
+#include "fictitious_domain_body.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace
+{
+  using fsci::fluid::FictitiousDomainBody;
+  using fsci::fluid::RigidMotion;
+  using fsci::fluid::Vector;
+  using fsci::transfer::CellType;
+  using fsci::transfer::FiniteElementMesh;
+  using fsci::transfer::PolyhedralMesh;
+
+  const double pi = std::acos(-1.0);
+
+  // n x n square cells of side h from the origin, numbered x fastest.
+  PolyhedralMesh
+  square_grid(const int n, const double h)
+  {
+    PolyhedralMesh grid;
+    grid.dim = 2;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        {
+          grid.points.push_back(i * h);
+          grid.points.push_back(j * h);
+        }
+    grid.cell_offsets.push_back(0);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        {
+          const fsci::transfer::Index corner = j * (n + 1) + i;
+          for (const fsci::transfer::Index v :
+               {corner, corner + 1, corner + n + 2, corner + n + 1})
+            grid.cell_vertices.push_back(v);
+          grid.cell_offsets.push_back(grid.cell_vertices.size());
+        }
+    return grid;
+  }
+
+  // The square [a, b]^2 as two triangles.
+  FiniteElementMesh
+  square_body(const double a, const double b)
+  {
+    FiniteElementMesh body;
+    body.dim    = 2;
+    body.points = {a, a, b, a, b, b, a, b};
+    body.add_cell(CellType::triangle, {0, 1, 2});
+    body.add_cell(CellType::triangle, {0, 2, 3});
+    body.name = "square";
+    return body;
+  }
+
+  FictitiousDomainBody
+  body_on_grid(const FiniteElementMesh &body,
+               RigidMotion              motion,
+               const int                n,
+               const double             h,
+               const double             time = 0.0)
+  {
+    const PolyhedralMesh grid = square_grid(n, h);
+    std::vector<double>  centres;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const double x : {(i + 0.5) * h, (j + 0.5) * h, 0.0})
+          centres.push_back(x);
+    return FictitiousDomainBody(body,
+                                std::move(motion),
+                                grid,
+                                std::vector<double>(n * n, h * h),
+                                centres,
+                                time);
+  }
+} // namespace
+
+TEST(Integrate, CosineOverManyPeriodsToRoundOff)
+{
+  const double omega = 2 * pi * 3.0;
+  const auto   f     = [omega](double t) {
+    return Vector{std::cos(omega * t), 0.0, 0.0};
+  };
+  for (const double end : {0.1, 1.0, 7.3})
+    EXPECT_NEAR(fsci::fluid::integrate(f, 0.0, end)[0],
+                std::sin(omega * end) / omega,
+                1e-14);
+}
+
+TEST(Integrate, PolynomialAndKinkExactly)
+{
+  const auto polynomial = [](double t) {
+    return Vector{std::pow(t, 9), 1.0, 0.0};
+  };
+  const Vector p = fsci::fluid::integrate(polynomial, 0.0, 2.0);
+  EXPECT_NEAR(p[0], std::pow(2.0, 10) / 10, 1e-12);
+  EXPECT_NEAR(p[1], 2.0, 1e-15);
+  // A table's kink at t = 0.3: |t - 0.3| integrates to (0.09 + 0.49)/2.
+  const auto kink = [](double t) {
+    return Vector{std::abs(t - 0.3), 0.0, 0.0};
+  };
+  EXPECT_NEAR(fsci::fluid::integrate(kink, 0.0, 1.0)[0], 0.29, 1e-13);
+}
+
+TEST(RigidPose, SpinUpAboutAFixedAxisTurnsByTheIntegratedAngle)
+{
+  RigidMotion motion;
+  motion.rotation_centre  = {0.5, 0.5, 0.0};
+  motion.angular_velocity = [](double t) { return Vector{0.0, 0.0, 4.0 * t}; };
+  FictitiousDomainBody body =
+    body_on_grid(square_body(0.4, 0.6), motion, 10, 0.1);
+  body.move_to(0.5);
+  EXPECT_NEAR(body.pose().rotation[2], 0.5, 1e-15); // 4 t^2 / 2
+  EXPECT_DOUBLE_EQ(body.pose().angular_velocity[2], 2.0);
+  // The covered area is the body's, whatever the angle.
+  double area = 0.0;
+  for (const double chi : body.covered_fraction())
+    area += chi * 0.01;
+  EXPECT_NEAR(area, 0.04, 1e-15);
+  EXPECT_NEAR(body.body_measure(), 0.04, 1e-15);
+}
+
+TEST(RigidPose, AnAngularVelocityOutOfThePlaneIn2DIsAnInputError)
+{
+  RigidMotion motion;
+  motion.angular_velocity = [](double t) { return Vector{t, 0.0, 1.0}; };
+  FiniteElementMesh triangle;
+  triangle.dim    = 2;
+  triangle.points = {0.1, 0.1, 0.3, 0.1, 0.1, 0.3};
+  triangle.add_cell(CellType::triangle, {0, 1, 2});
+  // In 2D the only rotation is about z.
+  EXPECT_THROW(body_on_grid(triangle, motion, 4, 0.25, 0.5),
+               fsci::transfer::InputError);
+}
+
+TEST(Temperature, NodalFieldProjectsToItsCellMeans)
+{
+  // The square [0.2, 0.8]^2 on 10 x 10 cells of 0.1: cells 2..7 in x and y
+  // are fully covered. A linear nodal field is exact in P1, so its mean over
+  // a covered cell is its value at the cell centre.
+  FictitiousDomainBody body =
+    body_on_grid(square_body(0.2, 0.8), RigidMotion(), 10, 0.1);
+  const auto temperature = [](double x, double y) {
+    return 300.0 + 20.0 * x - 5.0 * y;
+  };
+  body.set_nodal_temperature({temperature(0.2, 0.2),
+                              temperature(0.8, 0.2),
+                              temperature(0.8, 0.8),
+                              temperature(0.2, 0.8)});
+  const std::vector<double> &chi              = body.covered_fraction();
+  const std::vector<double> &cell_temperature = body.solid_temperature();
+  int                        covered          = 0;
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 10; ++i)
+      {
+        const int c = 10 * j + i;
+        if (i >= 2 && i < 8 && j >= 2 && j < 8)
+          {
+            ++covered;
+            EXPECT_NEAR(chi[c], 1.0, 1e-12);
+            EXPECT_NEAR(cell_temperature[c],
+                        temperature((i + 0.5) * 0.1, (j + 0.5) * 0.1),
+                        1e-10);
+          }
+        else
+          EXPECT_EQ(chi[c], 0.0);
+      }
+  EXPECT_EQ(covered, 36);
+
+  // The penalty's heat flow: r chi (T_s - T) V summed, fluid at 0 K.
+  const std::vector<double> penalty(100, 2.0);
+  const std::vector<double> fluid(100, 0.0);
+  double                    expected = 0.0;
+  for (int c = 0; c < 100; ++c)
+    expected += 2.0 * chi[c] * cell_temperature[c] * 0.01;
+  EXPECT_NEAR(body.penalty_heat_flow(fluid.data(), penalty), expected, 1e-10);
+
+  // Back to one value: every covered cell holds it.
+  body.set_uniform_temperature(350.0);
+  for (int c = 0; c < 100; ++c)
+    EXPECT_EQ(body.solid_temperature()[c], chi[c] > 0 ? 350.0 : 0.0);
+
+  EXPECT_THROW(body.set_nodal_temperature({1.0, 2.0}),
+               fsci::transfer::InputError);
+}
