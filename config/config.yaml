@@ -6,7 +6,7 @@
 # Every key is checked against workflow/schemas/config.schema.yaml before any rule runs.
 
 # Studies that `snakemake` (rule all) runs; `snakemake all_studies` runs every file in config/studies/.
-studies: [transfer_convergence]
+studies: [transfer_convergence, poiseuille_immersed]
 
 tools:
   # Relative paths are taken from the working directory (the repository root);
