@@ -46,6 +46,7 @@ localrules:
     all,
     all_studies,
     transfer_report,
+    solid_report,
 
 
 include: "workflow/rules/common.smk"
