@@ -15,14 +15,28 @@ add_library(fsci_solid STATIC
   gmsh_physical_names.cc
   parameters.cc
   solid_model.cc
+  linear_solver.cc
   elasticity_solver.cc
+  pointwise_law_assembler.cc
+  cell_assembler_factory.cc
+  nonlinear_elasticity_solver.cc
   heat_solver.cc
   field_writer.cc
   thermo_elastic_problem.cc
   solid_coupling.cc
   point_probes.cc
-  run_summary.cc)
+  run_summary.cc
+  solution_errors.cc)
 add_library(fsci::solid ALIAS fsci_solid)
+
+# The element-level laws that need no mesh or MPI, in their own library so
+# that their unit tests build and run without the rest of the solid.
+add_library(fsci_solid_cell_laws STATIC
+  nearly_incompressible_assembler.cc)
+target_include_directories(fsci_solid_cell_laws PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(fsci_solid_cell_laws PRIVATE -Wall -Wextra)
+deal_ii_setup_target(fsci_solid_cell_laws RELEASE)
+target_link_libraries(fsci_solid fsci_solid_cell_laws)
 # Headers are included as "solid_dealii/<header>.h".
 target_include_directories(fsci_solid PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(fsci_solid PRIVATE -Wall -Wextra)

@@ -3,12 +3,8 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
-#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/numerics/vector_tools.h>
 
 namespace fsci::solid
@@ -54,6 +50,7 @@ namespace fsci::solid
     owned_acceleration.reinit(owned_dofs, model.communicator);
     ghosted_velocity.reinit(owned_dofs, relevant_dofs, model.communicator);
     ghosted_history.reinit(owned_dofs, relevant_dofs, model.communicator);
+    near_null_space = rigid_body_modes(displacement_dof_handler);
   }
 
 
@@ -87,23 +84,104 @@ namespace fsci::solid
 
   template <int dim>
   void
-  ElasticitySolver<dim>::assemble(const double      mass_coefficient,
-                                  const VectorType &history)
+  ElasticitySolver<dim>::make_constraints(
+    AffineConstraints<double> &constraints,
+    const bool                 homogeneous) const
   {
     constraints.clear();
     constraints.reinit(relevant_dofs);
     DoFTools::make_hanging_node_constraints(displacement_dof_handler,
                                             constraints);
+    const Functions::ZeroFunction<dim> zero(dim);
     for (const Boundary<dim> &boundary : model.boundaries())
       if (boundary.mechanical == MechanicalCondition::displacement)
         VectorTools::interpolate_boundary_values(
           displacement_dof_handler,
           boundary.id,
-          *boundary.displacement,
+          homogeneous ? static_cast<const Function<dim> &>(zero) :
+                        *boundary.displacement,
           constraints,
           boundary.constrained_components);
     constraints.close();
+  }
 
+
+  template <int dim>
+  void
+  ElasticitySolver<dim>::add_cell_loads(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    const FEValues<dim>                                  &fe_values,
+    FEFaceValues<dim>                                    &face_values,
+    Vector<double>                                       &cell_rhs) const
+  {
+    const unsigned int          dofs_per_cell = fe.n_dofs_per_cell();
+    const unsigned int          n_q_points    = fe_values.n_quadrature_points;
+    std::vector<Vector<double>> body_forces(n_q_points, Vector<double>(dim));
+    model.body(cell->material_id())
+      .body_force->vector_value_list(fe_values.get_quadrature_points(),
+                                     body_forces);
+    for (unsigned int q = 0; q < n_q_points; ++q)
+      for (unsigned int i = 0; i < dofs_per_cell; ++i)
+        cell_rhs(i) += body_forces[q](fe.system_to_component_index(i).first) *
+                       fe_values.shape_value(i, q) * fe_values.JxW(q);
+
+    Vector<double> traction(dim);
+    for (const unsigned int face : cell->face_indices())
+      if (cell->face(face)->at_boundary())
+        for (const Boundary<dim> &boundary : model.boundaries())
+          if (boundary.id == cell->face(face)->boundary_id() &&
+              (boundary.mechanical == MechanicalCondition::traction ||
+               boundary.mechanical == MechanicalCondition::pressure))
+            {
+              face_values.reinit(cell, face);
+              for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
+                {
+                  const Point<dim> &x = face_values.quadrature_point(q);
+                  if (boundary.mechanical == MechanicalCondition::traction)
+                    boundary.traction->vector_value(x, traction);
+                  else
+                    {
+                      const double pressure = boundary.pressure->value(x);
+                      for (unsigned int d = 0; d < dim; ++d)
+                        traction(d) =
+                          -pressure * face_values.normal_vector(q)[d];
+                    }
+                  for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                    cell_rhs(i) +=
+                      traction(fe.system_to_component_index(i).first) *
+                      face_values.shape_value(i, q) * face_values.JxW(q);
+                }
+            }
+  }
+
+
+  template <int dim>
+  void
+  ElasticitySolver<dim>::add_external_forces(
+    const AffineConstraints<double> &constraints,
+    VectorType                      &rhs) const
+  {
+    // External forces go through the constraints like any load: dropped on
+    // prescribed components (the support takes them), moved to the master
+    // degrees of freedom of hanging nodes.
+    Vector<double>                       nodal_force(1);
+    std::vector<types::global_dof_index> nodal_index(1);
+    for (const types::global_dof_index index : owned_dofs)
+      if (external_forces(index) != 0.)
+        {
+          nodal_force(0) = external_forces(index);
+          nodal_index[0] = index;
+          constraints.distribute_local_to_global(nodal_force, nodal_index, rhs);
+        }
+  }
+
+
+  template <int dim>
+  void
+  ElasticitySolver<dim>::assemble(const double      mass_coefficient,
+                                  const VectorType &history)
+  {
+    make_constraints(constraints, false);
     system_matrix = 0.;
     system_rhs    = 0.;
 
@@ -130,10 +208,8 @@ namespace fsci::solid
     Vector<double>                   cell_rhs(dofs_per_cell);
     std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
     std::vector<double>                  temperatures(n_q_points);
-    std::vector<Vector<double>> body_forces(n_q_points, Vector<double>(dim));
     std::vector<SymmetricTensor<2, dim>> strains(dofs_per_cell);
     std::vector<double>                  divergences(dofs_per_cell);
-    Vector<double>                       traction(dim);
 
     for (const auto &cell : displacement_dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -151,8 +227,6 @@ namespace fsci::solid
             temperature_dof_handler);
           temperature_values.reinit(temperature_cell);
           temperature_values.get_function_values(*temperature, temperatures);
-          body.body_force->vector_value_list(fe_values.get_quadrature_points(),
-                                             body_forces);
           if (dynamic)
             fe_values[displacements].get_function_values(history,
                                                          history_values);
@@ -188,61 +262,20 @@ namespace fsci::solid
                         cell_matrix(i, j) +=
                           inertia * phi_i * fe_values.shape_value(j, q) * JxW;
                     }
-                  double load = body_forces[q](component_i);
+                  double load = 0.;
                   if (dynamic)
                     load += body.density * history_values[q][component_i];
                   cell_rhs(i) +=
                     (thermal_stress * divergences[i] + load * phi_i) * JxW;
                 }
             }
-
-          for (const unsigned int face : cell->face_indices())
-            if (cell->face(face)->at_boundary())
-              for (const Boundary<dim> &boundary : model.boundaries())
-                if (boundary.id == cell->face(face)->boundary_id() &&
-                    (boundary.mechanical == MechanicalCondition::traction ||
-                     boundary.mechanical == MechanicalCondition::pressure))
-                  {
-                    face_values.reinit(cell, face);
-                    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-                      {
-                        const Point<dim> &x = face_values.quadrature_point(q);
-                        if (boundary.mechanical ==
-                            MechanicalCondition::traction)
-                          boundary.traction->vector_value(x, traction);
-                        else
-                          {
-                            const double pressure = boundary.pressure->value(x);
-                            for (unsigned int d = 0; d < dim; ++d)
-                              traction(d) =
-                                -pressure * face_values.normal_vector(q)[d];
-                          }
-                        for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                          cell_rhs(i) +=
-                            traction(fe.system_to_component_index(i).first) *
-                            face_values.shape_value(i, q) * face_values.JxW(q);
-                      }
-                  }
+          add_cell_loads(cell, fe_values, face_values, cell_rhs);
 
           cell->get_dof_indices(dof_indices);
           constraints.distribute_local_to_global(
             cell_matrix, cell_rhs, dof_indices, system_matrix, system_rhs);
         }
-
-    // External forces go through the constraints like any load: dropped on
-    // prescribed components (the support takes them), moved to the master
-    // degrees of freedom of hanging nodes.
-    Vector<double>                       nodal_force(1);
-    std::vector<types::global_dof_index> nodal_index(1);
-    for (const types::global_dof_index index : owned_dofs)
-      if (external_forces(index) != 0.)
-        {
-          nodal_force(0) = external_forces(index);
-          nodal_index[0] = index;
-          constraints.distribute_local_to_global(nodal_force,
-                                                 nodal_index,
-                                                 system_rhs);
-        }
+    add_external_forces(constraints, system_rhs);
 
     system_matrix.compress(VectorOperation::add);
     system_rhs.compress(VectorOperation::add);
@@ -262,25 +295,31 @@ namespace fsci::solid
 
 
   template <int dim>
+  typename ElasticitySolver<dim>::VectorType
+  ElasticitySolver<dim>::newmark_history(const double time_step)
+  {
+    const double beta = model.parameters.time.newmark_beta;
+    const double c0   = 1. / (beta * time_step * time_step);
+    const double c1   = 1. / (beta * time_step);
+    const double c2   = 1. / (2. * beta) - 1.;
+    VectorType   history(owned_dofs, model.communicator);
+    history.add(c0, owned_displacement, c1, owned_velocity);
+    history.add(c2, owned_acceleration);
+    ghosted_history = history;
+    return history;
+  }
+
+
+  template <int dim>
   void
-  ElasticitySolver<dim>::advance_newmark(const double time_step)
+  ElasticitySolver<dim>::update_newmark_velocity(
+    const double      time_step,
+    const VectorType &history,
+    const VectorType &old_acceleration)
   {
     const double beta  = model.parameters.time.newmark_beta;
     const double gamma = model.parameters.time.newmark_gamma;
     const double c0    = 1. / (beta * time_step * time_step);
-    const double c1    = 1. / (beta * time_step);
-    const double c2    = 1. / (2. * beta) - 1.;
-
-    VectorType history(owned_dofs, model.communicator);
-    history.add(c0, owned_displacement, c1, owned_velocity);
-    history.add(c2, owned_acceleration);
-    ghosted_history = history;
-
-    const VectorType old_displacement = owned_displacement;
-    const VectorType old_acceleration = owned_acceleration;
-    assemble(c0, ghosted_history);
-    solve_linear_system();
-
     // aⁿ⁺¹ = c0 (uⁿ⁺¹ − uⁿ) − c1 vⁿ − c2 aⁿ = c0 uⁿ⁺¹ − history
     owned_acceleration = owned_displacement;
     owned_acceleration *= c0;
@@ -296,45 +335,29 @@ namespace fsci::solid
 
   template <int dim>
   void
+  ElasticitySolver<dim>::advance_newmark(const double time_step)
+  {
+    const double     beta             = model.parameters.time.newmark_beta;
+    const VectorType history          = newmark_history(time_step);
+    const VectorType old_acceleration = owned_acceleration;
+    assemble(1. / (beta * time_step * time_step), ghosted_history);
+    solve_linear_system();
+    update_newmark_velocity(time_step, history, old_acceleration);
+  }
+
+
+  template <int dim>
+  void
   ElasticitySolver<dim>::solve_linear_system()
   {
-    const LinearSolverParameters &settings = model.parameters.linear_solver;
-    const double                  rhs_norm = system_rhs.l2_norm();
-    if (rhs_norm == 0.)
-      {
-        // Nothing loads the body and nothing is prescribed: u = 0 exactly,
-        // and a relative tolerance of a zero norm would never be met.
-        owned_displacement = 0.;
-        iterations         = 0;
-      }
-    else
-      {
-        // Rigid translations per component are the near null space ML
-        // needs to coarsen an elasticity operator well.
-        std::vector<std::vector<bool>> constant_modes;
-        DoFTools::extract_constant_modes(displacement_dof_handler,
-                                         ComponentMask(dim, true),
-                                         constant_modes);
-        TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-        amg_data.constant_modes        = constant_modes;
-        amg_data.elliptic              = true;
-        amg_data.higher_order_elements = fe.degree > 1;
-        amg_data.smoother_sweeps       = 2;
-        amg_data.aggregation_threshold = settings.aggregation_threshold;
-        TrilinosWrappers::PreconditionAMG preconditioner;
-        preconditioner.initialize(system_matrix, amg_data);
-
-        SolverControl        control(settings.maximum_iterations,
-                              settings.relative_tolerance * rhs_norm);
-        SolverCG<VectorType> solver(control);
-        constraints.set_zero(owned_displacement);
-        solver.solve(system_matrix,
-                     owned_displacement,
-                     system_rhs,
-                     preconditioner);
-        iterations = control.last_step();
-      }
-    constraints.distribute(owned_displacement);
+    iterations           = solve_with_amg(system_matrix,
+                                owned_displacement,
+                                system_rhs,
+                                constraints,
+                                model.parameters.linear_solver,
+                                fe.degree > 1,
+                                near_null_space);
+    newton_iterations    = 1;
     ghosted_displacement = owned_displacement;
   }
 

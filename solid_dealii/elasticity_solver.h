@@ -1,6 +1,7 @@
 #ifndef FSCI_SOLID_ELASTICITY_SOLVER_H
 #define FSCI_SOLID_ELASTICITY_SOLVER_H
 
+#include "solid_dealii/linear_solver.h"
 #include "solid_dealii/solid_model.h"
 
 #include <deal.II/base/function.h>
@@ -9,9 +10,11 @@
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 #include <vector>
 
 namespace fsci::solid
@@ -23,6 +26,10 @@ namespace fsci::solid
    * for all v vanishing on the constrained components, with σ the law of
    * ThermoElasticMaterial and F_ext the external nodal forces (the
    * coupler's Tᵀλ). CG with Trilinos ML as the preconditioner.
+   *
+   * The finite-strain laws derive from this class
+   * (NonlinearElasticitySolver): the same mesh, loads, constraints, state
+   * and output, with solve() and advance_newmark() done by Newton's method.
    */
   template <int dim>
   class ElasticitySolver
@@ -40,6 +47,8 @@ namespace fsci::solid
 
     explicit ElasticitySolver(const SolidModel<dim> &model);
 
+    virtual ~ElasticitySolver() = default;
+
     State
     state() const;
 
@@ -56,7 +65,7 @@ namespace fsci::solid
           const VectorType              &temperature);
 
     /** Solve the equilibrium at the model time; the velocity is zero. */
-    void
+    virtual void
     solve();
 
     /**
@@ -67,7 +76,7 @@ namespace fsci::solid
      * then aⁿ⁺¹ and vⁿ⁺¹ from the Newmark relations. The state after solve()
      * is at rest (v = a = 0), consistent with the equilibrium it solved.
      */
-    void
+    virtual void
     advance_newmark(const double time_step);
 
     /**
@@ -117,7 +126,7 @@ namespace fsci::solid
     kinetic_energy() const;
 
     /** ∫ of the stored elastic energy density over the mesh (all ranks). */
-    double
+    virtual double
     elastic_energy() const;
 
     /** The displacement on the locally owned degrees of freedom only. */
@@ -127,17 +136,25 @@ namespace fsci::solid
       return owned_displacement;
     }
 
+    /** Linear-solver iterations of the last solve (all Newton steps). */
     unsigned int
     last_iteration_count() const
     {
       return iterations;
     }
 
+    /** Newton iterations of the last solve; 1 for the linear law. */
+    unsigned int
+    last_newton_iteration_count() const
+    {
+      return newton_iterations;
+    }
+
     /**
      * Stress averaged over each locally owned cell (index: active cell
      * index) and the cell average of the von Mises stress.
      */
-    void
+    virtual void
     compute_cell_stresses(
       std::vector<dealii::SymmetricTensor<2, dim>> &mean_stress,
       std::vector<double>                          &mean_von_mises) const;
@@ -157,7 +174,43 @@ namespace fsci::solid
     max_nodal_displacement_deviation(
       const dealii::Function<dim> &exact_displacement) const;
 
-  private:
+  protected:
+    /**
+     * Hanging-node constraints and the prescribed displacements of the
+     * model time; homogeneous: the same constrained degrees of freedom with
+     * zero values (for Newton increments and residuals).
+     */
+    void
+    make_constraints(dealii::AffineConstraints<double> &constraints,
+                     const bool                         homogeneous) const;
+
+    /**
+     * Add ∫ f · φ_i (body force) and ∫_Γ t · φ_i (traction; pressure as
+     * −p N, a dead load on the reference configuration) of one cell to
+     * cell_rhs. fe_values must be reinitialised on the cell.
+     */
+    void
+    add_cell_loads(
+      const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+      const dealii::FEValues<dim>                                  &fe_values,
+      dealii::FEFaceValues<dim>                                    &face_values,
+      dealii::Vector<double> &cell_rhs) const;
+
+    /** The external nodal forces into rhs through the constraints. */
+    void
+    add_external_forces(const dealii::AffineConstraints<double> &constraints,
+                        VectorType                              &rhs) const;
+
+    /** Newmark's c0 uⁿ + c1 vⁿ + c2 aⁿ into ghosted_history; returns it. */
+    VectorType
+    newmark_history(const double time_step);
+
+    /** aⁿ⁺¹ and vⁿ⁺¹ from uⁿ⁺¹ and the history. */
+    void
+    update_newmark_velocity(const double      time_step,
+                            const VectorType &history,
+                            const VectorType &old_acceleration);
+
     /**
      * The system at the model time. mass_coefficient = 1 / (β Δt²) adds
      * that multiple of the mass matrix and ∫ ρ history · v to the load
@@ -195,9 +248,13 @@ namespace fsci::solid
     /** c0 uⁿ + c1 vⁿ + c2 aⁿ of a Newmark step, ghosted for the assembly. */
     VectorType ghosted_history;
 
+    /** Translations and rotations for ML (computed in setup()). */
+    NearNullSpace near_null_space;
+
     const dealii::DoFHandler<dim> *temperature_dof_handler = nullptr;
     const VectorType              *temperature             = nullptr;
     unsigned int                   iterations              = 0;
+    unsigned int                   newton_iterations       = 1;
   };
 } // namespace fsci::solid
 

@@ -5,6 +5,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
+#include <limits>
 #include <vector>
 
 namespace fsci::solid
@@ -56,6 +57,20 @@ namespace fsci::solid
     virtual std::vector<dealii::SymmetricTensor<2, dim>>
     cauchy_stress(const dealii::FEValues<dim> &fe_values,
                   const std::vector<double>   &cell_displacement) const = 0;
+
+    /**
+     * ∫_cell Ψ(F) dX, the stored energy of the cell, for the energy balance
+     * of Newmark runs. Optional: NaN ("not available") unless a law
+     * provides it.
+     */
+    virtual double
+    strain_energy(const dealii::FEValues<dim> &fe_values,
+                  const std::vector<double>   &cell_displacement) const
+    {
+      (void)fe_values;
+      (void)cell_displacement;
+      return std::numeric_limits<double>::quiet_NaN();
+    }
   };
 } // namespace fsci::solid
 

@@ -1,13 +1,12 @@
 #include "solid_dealii/heat_solver.h"
 
+#include "solid_dealii/linear_solver.h"
+
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
-#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/numerics/vector_tools.h>
 
 namespace fsci::solid
@@ -239,34 +238,14 @@ namespace fsci::solid
   void
   HeatSolver<dim>::solve()
   {
-    const LinearSolverParameters &settings = model.parameters.linear_solver;
-    const double                  rhs_norm = system_rhs.l2_norm();
-    if (rhs_norm == 0.)
-      {
-        owned_temperature = 0.;
-        iterations        = 0;
-      }
-    else
-      {
-        TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-        amg_data.elliptic              = true;
-        amg_data.higher_order_elements = fe.degree > 1;
-        amg_data.smoother_sweeps       = 2;
-        amg_data.aggregation_threshold = settings.aggregation_threshold;
-        TrilinosWrappers::PreconditionAMG preconditioner;
-        preconditioner.initialize(system_matrix, amg_data);
-
-        SolverControl        control(settings.maximum_iterations,
-                              settings.relative_tolerance * rhs_norm);
-        SolverCG<VectorType> solver(control);
-        constraints.set_zero(owned_temperature);
-        solver.solve(system_matrix,
-                     owned_temperature,
-                     system_rhs,
-                     preconditioner);
-        iterations = control.last_step();
-      }
-    constraints.distribute(owned_temperature);
+    // ML's default near null space, the constants, is the heat operator's.
+    iterations          = solve_with_amg(system_matrix,
+                                owned_temperature,
+                                system_rhs,
+                                constraints,
+                                model.parameters.linear_solver,
+                                fe.degree > 1,
+                                NearNullSpace());
     ghosted_temperature = owned_temperature;
   }
 

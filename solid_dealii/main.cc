@@ -1,5 +1,6 @@
 // fsci-solid: the deal.II solid of fsci.
-//   fsci-solid <parameters.prm>   run
+//   fsci-solid <parameters.prm>   run (exit 0; 1 bad input; 2 the run stopped
+//                                 early, reason in <base>_summary.json)
 //   fsci-solid                    write the documented defaults and stop
 #include "solid_dealii/input_error.h"
 #include "solid_dealii/parameters.h"
@@ -39,10 +40,18 @@ main(int argc, char *argv[])
   try
     {
       const auto parameters = fsci::solid::read_parameters(argv[1]);
+      // Exit code 2 for a run that stopped early (unstable, see the
+      // summary), 1 for bad input.
+      const auto run = [&](auto &&problem) {
+        problem.run();
+        return problem.run_summary().stable() ? 0 : 2;
+      };
       if (parameters->mesh.dimension == 2)
-        fsci::solid::ThermoElasticProblem<2>(*parameters, MPI_COMM_WORLD).run();
+        return run(
+          fsci::solid::ThermoElasticProblem<2>(*parameters, MPI_COMM_WORLD));
       else
-        fsci::solid::ThermoElasticProblem<3>(*parameters, MPI_COMM_WORLD).run();
+        return run(
+          fsci::solid::ThermoElasticProblem<3>(*parameters, MPI_COMM_WORLD));
     }
   catch (const fsci::solid::InputError &error)
     {

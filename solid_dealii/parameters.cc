@@ -112,6 +112,18 @@ namespace fsci::solid
         BodyParameters &body = bodies[name];
         body.body_force      = zero_vector_expression(dimension);
         enter_subsection(name);
+        add_parameter(
+          "Material law",
+          body.material_law,
+          "linear elastic: small strain, sigma = 2 mu eps + "
+          "lambda tr(eps) I with thermal strain; St. Venant-"
+          "Kirchhoff and neo-Hookean (compressible): finite strain, "
+          "total-Lagrangian Newton, no thermal strain; nearly "
+          "incompressible neo-Hookean: finite strain without "
+          "volumetric locking, nu up to 0.4999.",
+          this->prm,
+          Patterns::Selection("linear elastic|St. Venant-Kirchhoff|neo-Hookean|"
+                              "nearly incompressible neo-Hookean"));
         add_parameter("Young's modulus",
                       body.youngs_modulus,
                       "E in Pa.",
@@ -119,7 +131,8 @@ namespace fsci::solid
                       Patterns::Double(0.));
         add_parameter("Poisson's ratio",
                       body.poisson_ratio,
-                      "nu, in (-1, 0.5).",
+                      "nu, in (-1, 0.5); up to 0.4999 for the nearly "
+                      "incompressible law.",
                       this->prm,
                       Patterns::Double(-1., 0.5));
         add_parameter("Density",
@@ -296,6 +309,51 @@ namespace fsci::solid
                   "multigrid preconditioner.",
                   this->prm,
                   Patterns::Double(0., 1.));
+  }
+
+
+  NonlinearSolverParameters::NonlinearSolverParameters()
+      : ParameterAcceptor("Nonlinear solver")
+  {
+    add_parameter("Maximum iterations",
+                  maximum_iterations,
+                  "Newton iterations per step before the run stops as "
+                  "unstable (finite-strain laws only).",
+                  this->prm,
+                  Patterns::Integer(1));
+    add_parameter("Relative residual tolerance",
+                  relative_residual_tolerance,
+                  "Converged when the residual norm (free degrees of "
+                  "freedom) is below this times the largest residual norm of "
+                  "the step, or below the absolute tolerance, and the "
+                  "increment test holds.",
+                  this->prm,
+                  Patterns::Double(0.));
+    add_parameter("Absolute residual tolerance",
+                  absolute_residual_tolerance,
+                  "Residual norm in N below which a step is converged.",
+                  this->prm,
+                  Patterns::Double(0.));
+    add_parameter("Increment tolerance",
+                  increment_tolerance,
+                  "Converged only when the norm of the last Newton increment "
+                  "is below this times the norm of the displacement.",
+                  this->prm,
+                  Patterns::Double(0.));
+    add_parameter("Maximum line search steps",
+                  maximum_line_search_steps,
+                  "Backtracking halvings of a Newton step tried when the full "
+                  "step diverges or inverts an element.",
+                  this->prm,
+                  Patterns::Integer(0, 50));
+    add_parameter("Line search residual growth limit",
+                  line_search_residual_growth_limit,
+                  "A full Newton step is backtracked if its residual norm "
+                  "exceeds this times the largest residual norm of the time "
+                  "step (divergence), or if it inverts an element; shorter "
+                  "steps must decrease the residual norm.",
+                  this->prm,
+                  Patterns::Double(1.));
   }
 
 

@@ -1,6 +1,8 @@
 #ifndef FSCI_SOLID_PARAMETERS_H
 #define FSCI_SOLID_PARAMETERS_H
 
+#include "solid_dealii/solution_errors.h"
+
 #include <deal.II/base/parameter_acceptor.h>
 #include <map>
 #include <memory>
@@ -42,12 +44,17 @@ namespace fsci::solid
   /** The material of one body (one physical volume or surface of the mesh). */
   struct BodyParameters
   {
-    double youngs_modulus                = 1e9;
-    double poisson_ratio                 = 0.3;
-    double density                       = 1000.;
-    double thermal_expansion_coefficient = 1e-5;
-    double thermal_conductivity          = 1.;
-    double specific_heat_capacity        = 1000.;
+    /**
+     * linear elastic | St. Venant-Kirchhoff | neo-Hookean |
+     * nearly incompressible neo-Hookean.
+     */
+    std::string material_law                  = "linear elastic";
+    double      youngs_modulus                = 1e9;
+    double      poisson_ratio                 = 0.3;
+    double      density                       = 1000.;
+    double      thermal_expansion_coefficient = 1e-5;
+    double      thermal_conductivity          = 1.;
+    double      specific_heat_capacity        = 1000.;
     /** Force per unit volume, one expression per component. */
     std::string body_force;
   };
@@ -134,6 +141,27 @@ namespace fsci::solid
   };
 
 
+  /** Newton's method for the finite-strain laws. */
+  class NonlinearSolverParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    NonlinearSolverParameters();
+
+    unsigned int maximum_iterations = 25;
+    /** Converged when |r| <= this times the largest |r| of the step ... */
+    double relative_residual_tolerance = 1e-10;
+    /** ... or |r| <= this (in N), and the increment test holds. */
+    double absolute_residual_tolerance = 1e-12;
+    /** |Δu| <= this times |u|. */
+    double increment_tolerance = 1e-8;
+    /** Halvings of the step tried before a Newton iteration gives up. */
+    unsigned int maximum_line_search_steps = 10;
+    /** A full Newton step whose residual norm exceeds this times the
+     *  largest of the step is treated as diverging (backtracked). */
+    double line_search_residual_growth_limit = 1e6;
+  };
+
+
   class OutputParameters : public dealii::ParameterAcceptor
   {
   public:
@@ -164,13 +192,15 @@ namespace fsci::solid
     /** The file the values came from, for error messages. */
     std::string file_name = "(defaults)";
 
-    MeshParameters         mesh;
-    MaterialParameters     materials;
-    BoundaryParameters     boundary_conditions;
-    TimeParameters         time;
-    HeatParameters         heat;
-    LinearSolverParameters linear_solver;
-    OutputParameters       output;
+    MeshParameters            mesh;
+    MaterialParameters        materials;
+    BoundaryParameters        boundary_conditions;
+    TimeParameters            time;
+    HeatParameters            heat;
+    LinearSolverParameters    linear_solver;
+    NonlinearSolverParameters nonlinear_solver;
+    OutputParameters          output;
+    VerificationParameters    verification;
   };
 
   /**

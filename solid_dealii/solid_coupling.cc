@@ -4,6 +4,7 @@
 #include "solid_dealii/field_writer.h"
 #include "solid_dealii/heat_solver.h"
 #include "solid_dealii/input_error.h"
+#include "solid_dealii/nonlinear_elasticity_solver.h"
 #include "solid_dealii/parameters.h"
 #include "solid_dealii/point_probes.h"
 #include "solid_dealii/solid_model.h"
@@ -58,7 +59,8 @@ namespace fsci::solid
           : parameters(std::move(parameters))
           , model(*this->parameters, communicator)
           , heat(model)
-          , elasticity(model)
+          , elasticity_solver(create_elasticity_solver(model))
+          , elasticity(*elasticity_solver)
           , writer(model)
           , probes(model)
       {
@@ -255,12 +257,13 @@ namespace fsci::solid
           writer.write(step, accepted_time, elasticity, velocity, heat);
       }
 
-      std::unique_ptr<SolidParameters> parameters;
-      SolidModel<dim>                  model;
-      HeatSolver<dim>                  heat;
-      ElasticitySolver<dim>            elasticity;
-      FieldWriter<dim>                 writer;
-      PointProbes<dim>                 probes;
+      std::unique_ptr<SolidParameters>       parameters;
+      SolidModel<dim>                        model;
+      HeatSolver<dim>                        heat;
+      std::unique_ptr<ElasticitySolver<dim>> elasticity_solver;
+      ElasticitySolver<dim>                 &elasticity;
+      FieldWriter<dim>                       writer;
+      PointProbes<dim>                       probes;
 
       std::vector<std::array<types::global_dof_index, dim>> displacement_dofs;
       std::vector<types::global_dof_index>                  temperature_dofs;

@@ -3,14 +3,19 @@
 #include "solid_dealii/gmsh_physical_names.h"
 #include "solid_dealii/input_error.h"
 
+#include <cmath>
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.templates.h>
 #include <deal.II/base/numbers.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/lac/vector.h>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -105,6 +110,7 @@ namespace fsci::solid
                        "', entry 'Time/Newmark beta': must be > 0 (the "
                        "scheme is implicit in displacement form)");
     create_mesh();
+    check_cell_orientation();
     resolve_bodies();
     resolve_boundaries();
     initial_temperature =
@@ -116,7 +122,119 @@ namespace fsci::solid
                                      1,
                                      "Heat/Heat source",
                                      parameters.file_name);
+    check_thermal_strain_support();
     set_time(0.);
+  }
+
+
+  template <int dim>
+  void
+  SolidModel<dim>::check_cell_orientation() const
+  {
+    const FE_Q<dim>   fe(1);
+    const QGauss<dim> quadrature(parameters.mesh.polynomial_degree + 1);
+    FEValues<dim>     fe_values(fe, quadrature, update_jacobians);
+    // The first bad cell of this rank: its centre, or NaN if none.
+    Point<dim> bad_centre;
+    double     bad_determinant = std::numeric_limits<double>::quiet_NaN();
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const double determinant =
+                dealii::determinant(Tensor<2, dim>(fe_values.jacobian(q)));
+              if (!(determinant > 0.))
+                {
+                  bad_centre      = cell->center();
+                  bad_determinant = determinant;
+                  break;
+                }
+            }
+          if (!std::isnan(bad_determinant))
+            break;
+        }
+    // Every rank must throw, so that none waits in a later collective call.
+    const unsigned int has_bad_cell =
+      Utilities::MPI::max(std::isnan(bad_determinant) ? 0u : 1u, communicator);
+    if (has_bad_cell == 0)
+      return;
+    const unsigned int first_bad_rank =
+      Utilities::MPI::min(std::isnan(bad_determinant) ?
+                            Utilities::MPI::n_mpi_processes(communicator) :
+                            Utilities::MPI::this_mpi_process(communicator),
+                          communicator);
+    std::vector<double> report(dim + 1, 0.);
+    if (Utilities::MPI::this_mpi_process(communicator) == first_bad_rank)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          report[d] = bad_centre[d];
+        report[dim] = bad_determinant;
+      }
+    MPI_Allreduce(MPI_IN_PLACE,
+                  report.data(),
+                  report.size(),
+                  MPI_DOUBLE,
+                  MPI_SUM,
+                  communicator);
+    std::ostringstream message;
+    message << (parameters.mesh.source == "gmsh" ?
+                  "gmsh mesh file '" + parameters.mesh.gmsh_file + "'" :
+                  std::string("the built-in mesh"))
+            << ": inverted or degenerate cell centred at (";
+    for (unsigned int d = 0; d < dim; ++d)
+      message << (d == 0 ? "" : ", ") << report[d];
+    message << "): det J = " << report[dim]
+            << " <= 0 at a quadrature point (check the node order)";
+    throw InputError(message.str());
+  }
+
+
+  template <int dim>
+  void
+  SolidModel<dim>::check_thermal_strain_support() const
+  {
+    const double reference_temperature = parameters.heat.reference_temperature;
+    for (const auto &[id, body] : bodies)
+      {
+        if (body.law == MaterialLaw::linear_elastic ||
+            parameters.materials.bodies.at(body.name)
+                .thermal_expansion_coefficient == 0.)
+          continue;
+        // A finite-strain body with alpha != 0: fine only if the temperature
+        // stays at T* everywhere in it (no heat solve, T0 = T* at its
+        // vertices).
+        bool needs_thermal_strain = parameters.heat.enabled;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          if (!needs_thermal_strain && cell->is_locally_owned() &&
+              cell->material_id() == id)
+            for (const unsigned int v : cell->vertex_indices())
+              if (std::abs(initial_temperature->value(cell->vertex(v)) -
+                           reference_temperature) >
+                  1e-12 * std::abs(reference_temperature))
+                needs_thermal_strain = true;
+        if (Utilities::MPI::logical_or(needs_thermal_strain, communicator))
+          throw InputError(
+            "parameter file '" + parameters.file_name + "', entry 'Materials/" +
+            body.name +
+            "/Thermal expansion coefficient': thermal strain is not "
+            "supported with the finite-strain law '" +
+            parameters.materials.bodies.at(body.name).material_law +
+            "' (the temperature differs from Heat/Reference temperature "
+            "or Heat/Enabled = true); set it to 0 or use 'linear elastic'");
+      }
+  }
+
+
+  template <int dim>
+  bool
+  SolidModel<dim>::has_finite_strain_law() const
+  {
+    for (const auto &entry : bodies)
+      if (entry.second.law != MaterialLaw::linear_elastic)
+        return true;
+    return false;
   }
 
 
@@ -228,9 +346,23 @@ namespace fsci::solid
                              section + entry + "': " + rule);
         };
         require(body.youngs_modulus > 0., "Young's modulus", "must be > 0");
-        require(body.poisson_ratio > -1. && body.poisson_ratio < 0.5,
-                "Poisson's ratio",
-                "must lie in (-1, 0.5) for a compressible material");
+        const std::map<std::string, MaterialLaw> laws = {
+          {"linear elastic", MaterialLaw::linear_elastic},
+          {"St. Venant-Kirchhoff", MaterialLaw::saint_venant_kirchhoff},
+          {"neo-Hookean", MaterialLaw::neo_hookean},
+          {"nearly incompressible neo-Hookean",
+           MaterialLaw::nearly_incompressible_neo_hookean}};
+        const MaterialLaw law = laws.at(body.material_law);
+        if (law == MaterialLaw::nearly_incompressible_neo_hookean)
+          require(body.poisson_ratio > -1. && body.poisson_ratio <= 0.4999,
+                  "Poisson's ratio",
+                  "must lie in (-1, 0.4999] for the nearly incompressible "
+                  "law");
+        else
+          require(body.poisson_ratio > -1. && body.poisson_ratio < 0.5,
+                  "Poisson's ratio",
+                  "must lie in (-1, 0.5) for the compressible law '" +
+                    body.material_law + "'");
         require(body.density > 0., "Density", "must be > 0");
         if (parameters.heat.enabled)
           {
@@ -243,6 +375,9 @@ namespace fsci::solid
           }
         bodies.emplace(id->second,
                        Body<dim>{name,
+                                 law,
+                                 body.youngs_modulus,
+                                 body.poisson_ratio,
                                  ThermoElasticMaterial<dim>(
                                    body.youngs_modulus,
                                    body.poisson_ratio,

@@ -15,11 +15,24 @@
 
 namespace fsci::solid
 {
+  /** Materials/<body>/Material law. */
+  enum class MaterialLaw
+  {
+    linear_elastic,
+    saint_venant_kirchhoff,
+    neo_hookean,
+    nearly_incompressible_neo_hookean
+  };
+
   /** A body of the mesh with its material, resolved from the parameters. */
   template <int dim>
   struct Body
   {
-    std::string                                  name;
+    std::string name;
+    MaterialLaw law;
+    double      youngs_modulus;
+    double      poisson_ratio;
+    /** The small-strain law (also the linearisation of the others). */
     ThermoElasticMaterial<dim>                   material;
     double                                       density;
     double                                       thermal_conductivity;
@@ -85,11 +98,22 @@ namespace fsci::solid
     const Body<dim> &
     body(const dealii::types::material_id material_id) const;
 
+    /** Every body, by material id. */
+    const std::map<dealii::types::material_id, Body<dim>> &
+    all_bodies() const
+    {
+      return bodies;
+    }
+
     const std::vector<Boundary<dim>> &
     boundaries() const
     {
       return boundary_list;
     }
+
+    /** True if some body has a finite-strain law (Newton is needed). */
+    bool
+    has_finite_strain_law() const;
 
     MPI_Comm                                          communicator;
     dealii::parallel::distributed::Triangulation<dim> triangulation;
@@ -106,6 +130,18 @@ namespace fsci::solid
 
     void
     resolve_boundaries();
+
+    /**
+     * InputError naming the mesh file and the cell if det J <= 0 at a
+     * quadrature point of a cell: an inverted or degenerate element.
+     */
+    void
+    check_cell_orientation() const;
+
+    /** Finite-strain laws have no thermal strain: refuse input that needs it.
+     */
+    void
+    check_thermal_strain_support() const;
 
     /** Physical names of the mesh: bodies (dimension dim), boundaries (dim-1).
      */

@@ -1,8 +1,14 @@
 #include "solid_dealii/thermo_elastic_problem.h"
 
+#include "solid_dealii/input_error.h"
+#include "solid_dealii/nonlinear_elasticity_solver.h"
+#include "solid_dealii/solution_errors.h"
+
 #include <cmath>
+#include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <sstream>
 
 namespace fsci::solid
 {
@@ -14,7 +20,7 @@ namespace fsci::solid
     MPI_Comm               communicator)
       : solid_model(parameters, communicator)
       , heat_solver(solid_model)
-      , elasticity_solver(solid_model)
+      , elasticity_solver(create_elasticity_solver(solid_model))
       , writer(solid_model)
       , probes(solid_model)
       , pcout(std::cout, Utilities::MPI::this_mpi_process(communicator) == 0)
@@ -23,14 +29,145 @@ namespace fsci::solid
 
 
   template <int dim>
-  void
-  ThermoElasticProblem<dim>::write_output(const unsigned int step)
+  std::string
+  ThermoElasticProblem<dim>::summary_file() const
   {
-    probes.record(solid_model.time(), elasticity_solver, velocity, heat_solver);
+    const OutputParameters &output = solid_model.parameters.output;
+    return output.directory + "/" + output.base_name + "_summary.json";
+  }
+
+
+  template <int dim>
+  void
+  ThermoElasticProblem<dim>::write_output(const unsigned int step,
+                                          const bool         force)
+  {
     const unsigned int interval = solid_model.parameters.output.interval;
-    if (interval > 0 && step % interval == 0)
+    const bool         fields = interval > 0 && (force || step % interval == 0);
+    if (!force)
+      probes.record(solid_model.time(),
+                    *elasticity_solver,
+                    velocity,
+                    heat_solver);
+    if (fields)
       writer.write(
-        step, solid_model.time(), elasticity_solver, velocity, heat_solver);
+        step, solid_model.time(), *elasticity_solver, velocity, heat_solver);
+    last_good_written = fields || interval == 0;
+  }
+
+
+  template <int dim>
+  void
+  ThermoElasticProblem<dim>::solve_steps()
+  {
+    const SolidParameters &parameters = solid_model.parameters;
+    using VectorType = typename ElasticitySolver<dim>::VectorType;
+    const MPI_Comm         communicator = solid_model.communicator;
+    ElasticitySolver<dim> &elasticity   = *elasticity_solver;
+
+    const auto record = [&](const unsigned int step, const double time) {
+      linear_iterations += elasticity.last_iteration_count();
+      newton_iterations += elasticity.last_newton_iteration_count();
+      summary.record_step(time, elasticity.last_newton_iteration_count());
+      last_good_step   = step;
+      last_good_time   = time;
+      good_state       = elasticity.state();
+      good_temperature = heat_solver.locally_owned_temperature();
+      has_good_step    = true;
+    };
+    // What a failed solve throws, with the step and time in front.
+    const auto attempt =
+      [&](const unsigned int step, const double time, const auto &solve) {
+        try
+          {
+            solve();
+          }
+        catch (const InputError &)
+          {
+            throw;
+          }
+        catch (const std::exception &error)
+          {
+            std::ostringstream where;
+            where << "step " << step << " (t = " << time << "): ";
+            throw NonlinearSolverFailure(where.str() + error.what());
+          }
+      };
+
+    solid_model.set_time(0.);
+    attempt(0, 0., [&]() { elasticity.solve(); });
+    pcout << "step 0, t = 0: elasticity " << elasticity.last_iteration_count()
+          << " CG iterations, " << elasticity.last_newton_iteration_count()
+          << " Newton iterations" << std::endl;
+    record(0, 0.);
+    write_output(0);
+
+    const bool   dynamic   = parameters.time.scheme == "newmark";
+    const double end_time  = parameters.time.end_time;
+    const double time_step = parameters.time.time_step;
+    VectorType   previous_displacement(elasticity.locally_owned_displacement());
+    VectorType   owned_velocity(elasticity.locally_owned_dofs(), communicator);
+    double       time = 0.;
+    unsigned int step = 0;
+    // Newmark: max over the steps n ≥ 1 of |E_n / E_1 − 1|, E = kinetic +
+    // elastic energy, the conservation check of the cantilever study. Step 1
+    // is the reference because releasing a load between t = 0 and Δt does
+    // work; in a forced run it is the relative change of the energy.
+    double first_step_energy = 0., energy_drift = 0.;
+    // The last step is shortened to end exactly at the end time; 1e-6 Δt
+    // absorbs the round-off of summing the steps (it grows like n² ε Δt:
+    // 1e-12 Δt left a sliver step of ~1e-13 s after 2000 steps, whose huge
+    // M / (β Δt²) broke the Newmark energy balance).
+    while (time < end_time - 1e-6 * time_step)
+      {
+        const double old_time = time;
+        time                  = std::min(time + time_step, end_time);
+        ++step;
+        solid_model.set_time(time);
+        attempt(step, time, [&]() {
+          if (parameters.heat.enabled)
+            heat_solver.advance(old_time, time);
+          if (dynamic)
+            elasticity.advance_newmark(time - old_time);
+          else
+            elasticity.solve();
+        });
+        if (dynamic)
+          {
+            velocity = elasticity.velocity();
+            const double energy =
+              elasticity.kinetic_energy() + elasticity.elastic_energy();
+            if (step == 1)
+              first_step_energy = energy;
+            // Nothing to compare with when the run starts at rest unloaded.
+            if (first_step_energy > 0.)
+              {
+                energy_drift =
+                  std::max(energy_drift,
+                           std::abs(energy / first_step_energy - 1.));
+                summary.set_value("energy_drift", energy_drift);
+              }
+          }
+        else
+          {
+            // Quasi-static: the velocity the coupler and the output see is
+            // the difference quotient of the equilibria.
+            owned_velocity = elasticity.locally_owned_displacement();
+            owned_velocity -= previous_displacement;
+            owned_velocity /= (time - old_time);
+            velocity              = owned_velocity;
+            previous_displacement = elasticity.locally_owned_displacement();
+          }
+
+        pcout << "step " << step << ", t = " << time << ": ";
+        if (parameters.heat.enabled)
+          pcout << "heat " << heat_solver.last_iteration_count() << ", ";
+        pcout << "elasticity " << elasticity.last_iteration_count()
+              << " CG iterations, " << elasticity.last_newton_iteration_count()
+              << " Newton iterations" << std::endl;
+        record(step, time);
+        write_output(step);
+      }
   }
 
 
@@ -38,76 +175,80 @@ namespace fsci::solid
   void
   ThermoElasticProblem<dim>::run()
   {
-    const SolidParameters &parameters = solid_model.parameters;
+    Timer timer;
+    // Parsed before anything is assembled: a bad exact solution is an input
+    // error, not a failed run.
+    const SolutionErrors<dim> solution_errors(
+      solid_model.parameters.verification, solid_model.parameters.file_name);
     heat_solver.setup();
-    elasticity_solver.setup(heat_solver.dof_handler(),
-                            heat_solver.temperature());
+    elasticity_solver->setup(heat_solver.dof_handler(),
+                             heat_solver.temperature());
     pcout << "fsci-solid " << dim
           << "D: " << solid_model.triangulation.n_global_active_cells()
-          << " cells, " << elasticity_solver.dof_handler().n_dofs()
+          << " cells, " << elasticity_solver->dof_handler().n_dofs()
           << " displacement and " << heat_solver.dof_handler().n_dofs()
           << " temperature unknowns" << std::endl;
 
-    using VectorType            = typename ElasticitySolver<dim>::VectorType;
-    const MPI_Comm communicator = solid_model.communicator;
-    IndexSet       relevant_dofs;
-    DoFTools::extract_locally_relevant_dofs(elasticity_solver.dof_handler(),
+    IndexSet relevant_dofs;
+    DoFTools::extract_locally_relevant_dofs(elasticity_solver->dof_handler(),
                                             relevant_dofs);
-    velocity.reinit(elasticity_solver.locally_owned_dofs(),
+    velocity.reinit(elasticity_solver->locally_owned_dofs(),
                     relevant_dofs,
-                    communicator);
+                    solid_model.communicator);
 
-    solid_model.set_time(0.);
-    elasticity_solver.solve();
-    pcout << "step 0, t = 0: elasticity "
-          << elasticity_solver.last_iteration_count() << " CG iterations"
-          << std::endl;
-    write_output(0);
-
-    const bool   dynamic   = parameters.time.scheme == "newmark";
-    const double end_time  = parameters.time.end_time;
-    const double time_step = parameters.time.time_step;
-    VectorType   previous_displacement(
-      elasticity_solver.locally_owned_displacement());
-    VectorType   owned_velocity(elasticity_solver.locally_owned_dofs(),
-                              communicator);
-    double       time = 0.;
-    unsigned int step = 0;
-    // The last step is shortened to end exactly at the end time; 1e-12 Δt
-    // absorbs the round-off of summing the steps.
-    while (time < end_time - 1e-12 * time_step)
+    try
       {
-        const double old_time = time;
-        time                  = std::min(time + time_step, end_time);
-        ++step;
-        solid_model.set_time(time);
-        if (parameters.heat.enabled)
-          heat_solver.advance(old_time, time);
-        if (dynamic)
-          {
-            elasticity_solver.advance_newmark(time - old_time);
-            velocity = elasticity_solver.velocity();
-          }
-        else
-          {
-            // Quasi-static: the velocity the coupler and the output see is
-            // the difference quotient of the equilibria.
-            elasticity_solver.solve();
-            owned_velocity = elasticity_solver.locally_owned_displacement();
-            owned_velocity -= previous_displacement;
-            owned_velocity /= (time - old_time);
-            velocity = owned_velocity;
-            previous_displacement =
-              elasticity_solver.locally_owned_displacement();
-          }
-
-        pcout << "step " << step << ", t = " << time << ": ";
-        if (parameters.heat.enabled)
-          pcout << "heat " << heat_solver.last_iteration_count() << ", ";
-        pcout << "elasticity " << elasticity_solver.last_iteration_count()
-              << " CG iterations" << std::endl;
-        write_output(step);
+        solve_steps();
       }
+    catch (const NonlinearSolverFailure &failure)
+      {
+        // Every rank gets here: the solvers' decisions are collective.
+        summary.set_unstable(failure.what());
+        pcout << "fsci-solid: unstable: " << failure.what() << std::endl;
+        if (has_good_step)
+          {
+            // Back to the last good step, and its fields written if the
+            // output interval skipped them (its probes are written).
+            elasticity_solver->restore_state(good_state);
+            heat_solver.restore_temperature(good_temperature);
+            solid_model.set_time(last_good_time);
+            if (!last_good_written)
+              write_output(last_good_step, true);
+          }
+      }
+    // The errors of the last good state against the exact solution, if the
+    // parameter file gives one (Verification).
+    solution_errors.record(solid_model.time(),
+                           elasticity_solver->dof_handler(),
+                           elasticity_solver->displacement(),
+                           heat_solver.dof_handler(),
+                           heat_solver.temperature(),
+                           summary);
+    summary.set_wall_time(timer.wall_time());
+    write_summary();
+  }
+
+
+  template <int dim>
+  void
+  ThermoElasticProblem<dim>::write_summary()
+  {
+    summary.set_value("newton_iterations_total", newton_iterations);
+    summary.set_value("linear_iterations_total", linear_iterations);
+    summary.set_value("displacement_dofs",
+                      elasticity_solver->dof_handler().n_dofs());
+    // Where Newton's time goes (the benchmark's figures).
+    if (const auto *newton =
+          dynamic_cast<const NonlinearElasticitySolver<dim> *>(
+            elasticity_solver.get()))
+      {
+        summary.set_value("assembly_seconds", newton->assembly_seconds());
+        summary.set_value("linear_solve_seconds",
+                          newton->linear_solve_seconds());
+        summary.set_value("newton_linear_solves",
+                          newton->total_newton_iterations());
+      }
+    summary.write(summary_file(), solid_model.communicator);
   }
 
 

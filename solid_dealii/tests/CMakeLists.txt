@@ -31,6 +31,22 @@ fsci_solid_test(solid_input_tests input_tests.cc)
 fsci_solid_test(solid_field_output_tests field_output_tests.cc)
 fsci_solid_test(solid_cantilever_dynamics_tests cantilever_dynamics_tests.cc)
 fsci_solid_test(solid_coupling_tests coupling_tests.cc)
+fsci_solid_test(solid_finite_strain_solver_tests finite_strain_solver_tests.cc)
+fsci_solid_test(solid_nonlinear_failure_tests nonlinear_failure_tests.cc)
+
+# fsci-solid's exit codes: 2 for a run that stopped early (unstable), 1 for
+# bad input.
+foreach(case_and_code "unstable_run:2" "compressible_nu_half:1")
+  string(REPLACE ":" ";" case_and_code ${case_and_code})
+  list(GET case_and_code 0 case)
+  list(GET case_and_code 1 code)
+  add_test(NAME solid.fsci_solid_exit_code.${case}
+    COMMAND sh -c "$<TARGET_FILE:fsci-solid> ${CMAKE_CURRENT_SOURCE_DIR}/data/${case}.prm; test $? -eq ${code}"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(solid.fsci_solid_exit_code.${case} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
+fsci_solid_test(solid_solution_errors_tests solution_errors_tests.cc)
 
 # Material-point tests of the finite-strain laws: no mesh, no MPI, so one
 # process and gtest's own main; the laws are header-only, so the test does
@@ -43,3 +59,19 @@ target_include_directories(solid_finite_strain_material_tests
 target_link_libraries(solid_finite_strain_material_tests GTest::gtest_main)
 add_test(NAME solid.solid_finite_strain_material_tests
   COMMAND solid_finite_strain_material_tests)
+
+# Cook's membrane through fsci-solid's path (gmsh mesh, factory, Newton).
+fsci_solid_test(solid_cook_membrane_application_tests
+  cook_membrane_application_tests.cc)
+
+# The nearly incompressible neo-Hookean element (cell level, no MPI) and
+# the Cook's membrane validation (serial, small meshes, own Newton loop):
+# they need only the cell-law library, not the rest of the solid.
+foreach(name nearly_incompressible_assembler_tests cook_membrane_tests)
+  add_executable(solid_${name} ${name}.cc)
+  deal_ii_setup_target(solid_${name} RELEASE)
+  target_link_libraries(solid_${name} fsci_solid_cell_laws GTest::gtest_main)
+  add_test(NAME solid.solid_${name} COMMAND solid_${name})
+  set_tests_properties(solid.solid_${name} PROPERTIES
+    ENVIRONMENT "FSCI_SOLID_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()

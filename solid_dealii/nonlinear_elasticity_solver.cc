@@ -1,0 +1,463 @@
+#include "solid_dealii/nonlinear_elasticity_solver.h"
+
+#include "solid_dealii/cell_assembler_factory.h"
+#include "solid_dealii/finite_strain_materials.h"
+#include "solid_dealii/input_error.h"
+
+#include <cmath>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+#include <limits>
+#include <sstream>
+
+namespace fsci::solid
+{
+  using namespace dealii;
+
+  template <int dim>
+  NonlinearElasticitySolver<dim>::NonlinearElasticitySolver(
+    const SolidModel<dim> &model)
+      : ElasticitySolver<dim>(model)
+      , pcout(std::cout,
+              Utilities::MPI::this_mpi_process(model.communicator) == 0)
+  {
+    for (const auto &[id, body] : model.all_bodies())
+      try
+        {
+          assemblers[id] = make_finite_strain_cell_assembler(body);
+        }
+      catch (const InputError &error)
+        {
+          throw InputError("parameter file '" + model.parameters.file_name +
+                           "', " + error.what());
+        }
+  }
+
+
+  template <int dim>
+  double
+  NonlinearElasticitySolver<dim>::make_increment_constraints(
+    const AffineConstraints<double> &target)
+  {
+    AffineConstraints<double> &constraints = this->constraints;
+    constraints.clear();
+    constraints.reinit(this->relevant_dofs);
+    double gap = 0.;
+    for (const auto &line : target.get_lines())
+      {
+        constraints.add_line(line.index);
+        if (line.entries.empty())
+          {
+            // A prescribed displacement: what is left of it.
+            const double remainder =
+              line.inhomogeneity - this->ghosted_displacement(line.index);
+            constraints.set_inhomogeneity(line.index, remainder);
+            gap = std::max(gap, std::abs(remainder));
+          }
+        else
+          // A hanging node: the increment obeys it as the displacement does.
+          constraints.add_entries(line.index, line.entries);
+      }
+    constraints.close();
+    return Utilities::MPI::max(gap, this->model.communicator);
+  }
+
+
+  template <int dim>
+  double
+  NonlinearElasticitySolver<dim>::assemble_newton_system(
+    const double      mass_coefficient,
+    const VectorType &displacement,
+    const bool        with_matrix)
+  {
+    Timer                timer;
+    const FESystem<dim> &fe = this->fe;
+    if (with_matrix)
+      {
+        this->system_matrix = 0.;
+        this->system_rhs    = 0.;
+      }
+    residual = 0.;
+
+    const QGauss<dim>                    quadrature(fe.degree + 1);
+    const QGauss<dim - 1>                face_quadrature(fe.degree + 1);
+    FEValues<dim>                        fe_values(fe,
+                            quadrature,
+                            update_values | update_gradients |
+                              update_quadrature_points | update_JxW_values);
+    FEFaceValues<dim>                    face_values(fe,
+                                  face_quadrature,
+                                  update_values | update_quadrature_points |
+                                    update_normal_vectors | update_JxW_values);
+    const FEValuesExtractors::Vector     displacements(0);
+    const unsigned int                   dofs_per_cell = fe.n_dofs_per_cell();
+    const bool                           dynamic       = mass_coefficient != 0.;
+    std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
+    std::vector<double>                  cell_displacement(dofs_per_cell);
+    FullMatrix<double>          cell_matrix(dofs_per_cell, dofs_per_cell);
+    Vector<double>              cell_force(dofs_per_cell);
+    Vector<double>              cell_rhs(dofs_per_cell);
+    std::vector<Tensor<1, dim>> displacement_values(quadrature.size());
+    std::vector<Tensor<1, dim>> history_values(quadrature.size());
+    std::string                 failure;
+
+    for (const auto &cell :
+         this->displacement_dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell->get_dof_indices(dof_indices);
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            cell_displacement[i] = displacement(dof_indices[i]);
+          try
+            {
+              assemblers.at(cell->material_id())
+                ->assemble(fe_values,
+                           cell_displacement,
+                           cell_matrix,
+                           cell_force);
+            }
+          catch (const InvertedDeformationError &error)
+            {
+              // Not thrown here: the other ranks would wait in compress().
+              std::ostringstream message;
+              message << error.what() << " in the cell centred at ("
+                      << cell->center() << ")";
+              failure = message.str();
+              break;
+            }
+
+          cell_rhs = 0.;
+          this->add_cell_loads(cell, fe_values, face_values, cell_rhs);
+          cell_rhs -= cell_force;
+          if (dynamic)
+            {
+              // − ∫ ρ aⁿ⁺¹ · φ_i with aⁿ⁺¹ = c0 u − history, and c0 M.
+              const double density =
+                this->model.body(cell->material_id()).density;
+              fe_values[displacements].get_function_values(displacement,
+                                                           displacement_values);
+              fe_values[displacements].get_function_values(
+                this->ghosted_history, history_values);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  const Tensor<1, dim> acceleration =
+                    mass_coefficient * displacement_values[q] -
+                    history_values[q];
+                  const double JxW = fe_values.JxW(q);
+                  for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                    {
+                      const unsigned int c_i =
+                        fe.system_to_component_index(i).first;
+                      const double phi_i = fe_values.shape_value(i, q);
+                      cell_rhs(i) -= density * acceleration[c_i] * phi_i * JxW;
+                      if (with_matrix)
+                        for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                          if (fe.system_to_component_index(j).first == c_i)
+                            cell_matrix(i, j) +=
+                              mass_coefficient * density * phi_i *
+                              fe_values.shape_value(j, q) * JxW;
+                    }
+                }
+            }
+
+          if (with_matrix)
+            this->constraints.distribute_local_to_global(cell_matrix,
+                                                         cell_rhs,
+                                                         dof_indices,
+                                                         this->system_matrix,
+                                                         this->system_rhs);
+          homogeneous_constraints.distribute_local_to_global(cell_rhs,
+                                                             dof_indices,
+                                                             residual);
+        }
+    this->add_external_forces(homogeneous_constraints, residual);
+    residual.compress(VectorOperation::add);
+    if (with_matrix)
+      {
+        this->add_external_forces(this->constraints, this->system_rhs);
+        this->system_matrix.compress(VectorOperation::add);
+        this->system_rhs.compress(VectorOperation::add);
+      }
+    assembly_time += timer.wall_time();
+
+    const MPI_Comm communicator = this->model.communicator;
+    if (Utilities::MPI::logical_or(!failure.empty(), communicator))
+      {
+        for (const std::string &message :
+             Utilities::MPI::all_gather(communicator, failure))
+          if (!message.empty())
+            throw InvertedDeformationError(message);
+      }
+    return residual.l2_norm();
+  }
+
+
+  template <int dim>
+  void
+  NonlinearElasticitySolver<dim>::newton(const double mass_coefficient)
+  {
+    const NonlinearSolverParameters &settings =
+      this->model.parameters.nonlinear_solver;
+    const MPI_Comm communicator = this->model.communicator;
+    const double   time         = this->model.time();
+
+    AffineConstraints<double> target;
+    this->make_constraints(target, false);
+    this->make_constraints(homogeneous_constraints, true);
+
+    residual.reinit(this->owned_dofs, communicator);
+    VectorType increment(this->owned_dofs, communicator);
+    VectorType trial(this->owned_dofs, communicator);
+    VectorType ghosted_trial(this->owned_dofs,
+                             this->relevant_dofs,
+                             communicator);
+    residual_norms.clear();
+    this->iterations        = 0;
+    double reference        = 0.;
+    double increment_norm   = std::numeric_limits<double>::infinity();
+    double newton_step_norm = std::numeric_limits<double>::infinity();
+    double step_length      = 1.;
+
+    for (unsigned int iteration = 0;; ++iteration)
+      {
+        const double gap               = make_increment_constraints(target);
+        const double displacement_norm = this->owned_displacement.l2_norm();
+        // Round-off of u + (g − u) is not a prescribed motion still to come.
+        const bool prescribed_reached =
+          gap <= 1e-14 * this->owned_displacement.linfty_norm();
+        const double residual_norm =
+          assemble_newton_system(mass_coefficient,
+                                 this->ghosted_displacement,
+                                 true);
+        residual_norms.push_back(residual_norm);
+        reference = std::max(reference, residual_norm);
+        const bool residual_converged =
+          residual_norm <= settings.absolute_residual_tolerance ||
+          (iteration > 0 &&
+           residual_norm <= settings.relative_residual_tolerance * reference);
+        const bool increment_converged =
+          iteration == 0 ||
+          increment_norm <= settings.increment_tolerance * displacement_norm;
+        // The residual at the floor of the arithmetic, above the tolerances
+        // for tiny loads (|P| has an absolute error of about 1e-16 μ however
+        // small the strain): it stopped decreasing after a full Newton step
+        // within the increment tolerance.
+        const bool at_round_off =
+          iteration > 1 && step_length == 1. &&
+          newton_step_norm <=
+            settings.increment_tolerance * displacement_norm &&
+          residual_norm >= 0.5 * residual_norms[iteration - 1];
+        if (prescribed_reached &&
+            ((residual_converged && increment_converged) || at_round_off))
+          {
+            this->newton_iterations = iteration;
+            return;
+          }
+
+        std::ostringstream where;
+        where << "t = " << time << ", Newton iteration " << iteration
+              << ", residual " << residual_norm << " N";
+        if (iteration == settings.maximum_iterations)
+          {
+            std::ostringstream message;
+            message << "Newton did not converge within "
+                    << settings.maximum_iterations << " iterations ("
+                    << where.str() << ", tolerance "
+                    << std::max(settings.absolute_residual_tolerance,
+                                settings.relative_residual_tolerance *
+                                  reference)
+                    << " N, last increment " << increment_norm << " m)";
+            throw NonlinearSolverFailure(message.str());
+          }
+
+        Timer timer;
+        increment = 0.;
+        const unsigned int linear_iterations =
+          solve_with_amg(this->system_matrix,
+                         increment,
+                         this->system_rhs,
+                         this->constraints,
+                         this->model.parameters.linear_solver,
+                         this->fe.degree > 1,
+                         this->near_null_space);
+        solve_time += timer.wall_time();
+        this->iterations += linear_iterations;
+        ++all_newton_iterations;
+        newton_step_norm = increment.l2_norm();
+
+        step_length          = 1.;
+        bool        accepted = false;
+        std::string inversion;
+        for (unsigned int halving = 0;
+             halving <= settings.maximum_line_search_steps;
+             ++halving, step_length /= 2.)
+          {
+            trial = this->owned_displacement;
+            trial.add(step_length, increment);
+            ghosted_trial     = trial;
+            double trial_norm = 0.;
+            try
+              {
+                trial_norm = assemble_newton_system(mass_coefficient,
+                                                    ghosted_trial,
+                                                    false);
+              }
+            catch (const InvertedDeformationError &error)
+              {
+                inversion = error.what();
+                continue;
+              }
+            // The full step unless it diverges; shorter steps must
+            // decrease the residual norm (Armijo). Accept also while
+            // prescribed motion is imposed or once the residual converged.
+            const bool acceptable =
+              std::isfinite(trial_norm) &&
+              (!prescribed_reached || residual_converged ||
+               (halving == 0 ?
+                  trial_norm <=
+                    settings.line_search_residual_growth_limit * reference :
+                  trial_norm <= (1. - 1e-4 * step_length) * residual_norm));
+            if (acceptable || (std::isfinite(trial_norm) &&
+                               halving == settings.maximum_line_search_steps))
+              {
+                accepted = true;
+                break;
+              }
+          }
+        if (!accepted)
+          throw NonlinearSolverFailure(
+            "inverted element (" + inversion + ") that " +
+            std::to_string(settings.maximum_line_search_steps) +
+            " line-search halvings could not avoid, at " + where.str());
+
+        this->owned_displacement   = trial;
+        this->ghosted_displacement = trial;
+        increment_norm             = step_length * newton_step_norm;
+        pcout << "  " << where.str() << ": step length " << step_length
+              << ", |du| " << increment_norm << " m, " << linear_iterations
+              << " CG iterations" << std::endl;
+      }
+  }
+
+
+  template <int dim>
+  void
+  NonlinearElasticitySolver<dim>::solve()
+  {
+    newton(0.);
+    this->owned_velocity     = 0.;
+    this->owned_acceleration = 0.;
+    this->ghosted_velocity   = this->owned_velocity;
+  }
+
+
+  template <int dim>
+  void
+  NonlinearElasticitySolver<dim>::advance_newmark(const double time_step)
+  {
+    const double     beta    = this->model.parameters.time.newmark_beta;
+    const VectorType history = this->newmark_history(time_step);
+    const VectorType old_acceleration = this->owned_acceleration;
+    newton(1. / (beta * time_step * time_step));
+    this->update_newmark_velocity(time_step, history, old_acceleration);
+  }
+
+
+  template <int dim>
+  double
+  NonlinearElasticitySolver<dim>::elastic_energy() const
+  {
+    const FESystem<dim>                 &fe = this->fe;
+    const QGauss<dim>                    quadrature(fe.degree + 1);
+    FEValues<dim>                        fe_values(fe,
+                            quadrature,
+                            update_values | update_gradients |
+                              update_quadrature_points | update_JxW_values);
+    std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
+    std::vector<double> cell_displacement(fe.n_dofs_per_cell());
+    double              energy = 0.;
+    for (const auto &cell :
+         this->displacement_dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell->get_dof_indices(dof_indices);
+          for (unsigned int i = 0; i < dof_indices.size(); ++i)
+            cell_displacement[i] = this->ghosted_displacement(dof_indices[i]);
+          energy += assemblers.at(cell->material_id())
+                      ->strain_energy(fe_values, cell_displacement);
+        }
+    return Utilities::MPI::sum(energy, this->model.communicator);
+  }
+
+
+  template <int dim>
+  void
+  NonlinearElasticitySolver<dim>::compute_cell_stresses(
+    std::vector<SymmetricTensor<2, dim>> &mean_stress,
+    std::vector<double>                  &mean_von_mises) const
+  {
+    const FESystem<dim> &fe = this->fe;
+    const QGauss<dim>    quadrature(fe.degree + 1);
+    FEValues<dim>        fe_values(fe,
+                            quadrature,
+                            update_values | update_gradients |
+                              update_quadrature_points | update_JxW_values);
+    const unsigned int   n_cells = this->model.triangulation.n_active_cells();
+    mean_stress.assign(n_cells, SymmetricTensor<2, dim>());
+    mean_von_mises.assign(n_cells, 0.);
+    std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
+    std::vector<double> cell_displacement(fe.n_dofs_per_cell());
+    for (const auto &cell :
+         this->displacement_dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell->get_dof_indices(dof_indices);
+          for (unsigned int i = 0; i < dof_indices.size(); ++i)
+            cell_displacement[i] = this->ghosted_displacement(dof_indices[i]);
+          const std::vector<SymmetricTensor<2, dim>> stresses =
+            assemblers.at(cell->material_id())
+              ->cauchy_stress(fe_values, cell_displacement);
+          const unsigned int index  = cell->active_cell_index();
+          double             volume = 0.;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              // von Mises of the stress with σ_zz = 0 in 2D: the
+              // finite-strain laws do not report the out-of-plane stress.
+              SymmetricTensor<2, 3> stress;
+              for (unsigned int i = 0; i < dim; ++i)
+                for (unsigned int j = i; j < dim; ++j)
+                  stress[i][j] = stresses[q][i][j];
+              const SymmetricTensor<2, 3> deviatoric = deviator(stress);
+              mean_stress[index] += stresses[q] * fe_values.JxW(q);
+              mean_von_mises[index] +=
+                std::sqrt(1.5 * (deviatoric * deviatoric)) * fe_values.JxW(q);
+              volume += fe_values.JxW(q);
+            }
+          mean_stress[index] /= volume;
+          mean_von_mises[index] /= volume;
+        }
+  }
+
+
+  template <int dim>
+  std::unique_ptr<ElasticitySolver<dim>>
+  create_elasticity_solver(const SolidModel<dim> &model)
+  {
+    if (model.has_finite_strain_law())
+      return std::make_unique<NonlinearElasticitySolver<dim>>(model);
+    return std::make_unique<ElasticitySolver<dim>>(model);
+  }
+
+
+  template class NonlinearElasticitySolver<2>;
+  template class NonlinearElasticitySolver<3>;
+  template std::unique_ptr<ElasticitySolver<2>>
+  create_elasticity_solver(const SolidModel<2> &);
+  template std::unique_ptr<ElasticitySolver<3>>
+  create_elasticity_solver(const SolidModel<3> &);
+} // namespace fsci::solid

@@ -1,0 +1,164 @@
+#ifndef FSCI_SOLID_NONLINEAR_ELASTICITY_SOLVER_H
+#define FSCI_SOLID_NONLINEAR_ELASTICITY_SOLVER_H
+
+#include "solid_dealii/elasticity_solver.h"
+#include "solid_dealii/finite_strain_cell_assembler.h"
+
+#include <deal.II/base/conditional_ostream.h>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace fsci::solid
+{
+  /**
+   * Newton's method gave up: no convergence within Nonlinear solver/Maximum
+   * iterations, or an inverted element (det F ≤ 0) that the line search
+   * could not avoid. The message says when (time, iteration, residual).
+   */
+  class NonlinearSolverFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /**
+   * Finite-strain elasticity in the total-Lagrangian displacement
+   * formulation: find u with
+   *   ∫ P(I + ∇u) : ∇v dX + ∫ ρ ü · v dX = ∫ f · v + ∫_Γt t · v
+   *                                        − ∫_Γp p N · v + v · F_ext,
+   * P from each body's FiniteStrainCellAssembler. Traction and pressure are
+   * dead loads on the reference configuration (pressure acts along the
+   * reference normal N with the reference area: not a follower load, so the
+   * tangent stays symmetric and CG applies). Quasi-static: equilibrium at the
+   * model time (load stepping through time). Dynamic: Newmark (β, γ) in
+   * displacement form, aⁿ⁺¹ = c0 uⁿ⁺¹ − (c0 uⁿ + c1 vⁿ + c2 aⁿ).
+   *
+   * Newton: (K_T + c0 M) Δu = r(u) = f_ext − f_int(u) − M aⁿ⁺¹(u), with the
+   * Dirichlet increments g(t) − u in the constraints (so a line-search step
+   * shorter than 1 leaves the rest of the prescribed motion to the next
+   * iteration). Line search: backtracking by halving on the residual norm
+   * of the free degrees of freedom, in safeguarding form. The full step is
+   * accepted unless it inverts an element (det F ≤ 0), gives a non-finite
+   * residual or a residual norm above Line search residual growth limit ×
+   * the largest residual norm of the step (divergence); a halved step
+   * must decrease the norm (|r(u + α Δu)| ≤ (1 − 10⁻⁴ α) |r(u)|, Armijo).
+   * Why not Armijo from α = 1, or an energy (slope) test: the first Newton
+   * step of a slender structure raises both the residual norm (×500 for the
+   * elastica test) and the potential (the linear predictor stretches the
+   * beam) and still lies in the quadratic basin; both merit tests cut it to
+   * 0.1 and took 20 iterations per load step instead of 6–8 (measured).
+   * That growth scales with the axial over the bending stiffness, (L/H)²
+   * (2·10⁴ for L/H = 100), hence the default limit 10⁶.
+   * While prescribed displacements are being imposed (the residual at the
+   * old state does not see them) and once the residual has converged the
+   * step is only checked for inversion.
+   *
+   * Converged when the prescribed displacements hold and either
+   * |r| ≤ max(absolute tolerance, relative tolerance × largest |r| of the
+   * step) with |α Δu| ≤ increment tolerance × |u|, or the residual stopped
+   * decreasing (by half) after a full Newton step within the increment
+   * tolerance: its round-off floor, which for tiny loads lies above the
+   * tolerances. Norms: l2 over
+   * the degrees of freedom.
+   */
+  template <int dim>
+  class NonlinearElasticitySolver : public ElasticitySolver<dim>
+  {
+  public:
+    using VectorType = typename ElasticitySolver<dim>::VectorType;
+
+    explicit NonlinearElasticitySolver(const SolidModel<dim> &model);
+
+    /** Newton for the equilibrium at the model time; at rest afterwards. */
+    void
+    solve() override;
+
+    /** One Newmark step, each Newton iteration with the inertia c0 M. */
+    void
+    advance_newmark(const double time_step) override;
+
+    /** ∫ Ψ(F) dX (NaN if a body's law has no energy). */
+    double
+    elastic_energy() const override;
+
+    /** Cauchy stress cell averages; von Mises in 2D with σ_zz = 0. */
+    void
+    compute_cell_stresses(
+      std::vector<dealii::SymmetricTensor<2, dim>> &mean_stress,
+      std::vector<double> &mean_von_mises) const override;
+
+    /** The residual norm at every Newton iteration of the last solve. */
+    const std::vector<double> &
+    last_residual_norms() const
+    {
+      return residual_norms;
+    }
+
+    /** Seconds spent assembling / in the linear solver since construction. */
+    double
+    assembly_seconds() const
+    {
+      return assembly_time;
+    }
+
+    double
+    linear_solve_seconds() const
+    {
+      return solve_time;
+    }
+
+    /** Newton iterations (with a linear solve) since construction. */
+    unsigned int
+    total_newton_iterations() const
+    {
+      return all_newton_iterations;
+    }
+
+  private:
+    /** Newton to the model time; mass_coefficient = c0 (0: quasi-static). */
+    void
+    newton(const double mass_coefficient);
+
+    /**
+     * The Newton constraints: hanging nodes, and on prescribed degrees of
+     * freedom the increment g − u. Returns max |g − u| (all ranks).
+     */
+    double
+    make_increment_constraints(const dealii::AffineConstraints<double> &target);
+
+    /**
+     * r(u) on the free degrees of freedom into `residual`, and with
+     * `with_matrix` the tangent and right-hand side of the Newton system
+     * into system_matrix and system_rhs. Returns |r|. Throws
+     * InvertedDeformationError on every rank if det F ≤ 0 somewhere.
+     */
+    double
+    assemble_newton_system(const double      mass_coefficient,
+                           const VectorType &ghosted_displacement,
+                           const bool        with_matrix);
+
+    std::map<dealii::types::material_id,
+             std::unique_ptr<FiniteStrainCellAssembler<dim>>>
+                                      assemblers;
+    dealii::AffineConstraints<double> homogeneous_constraints;
+    VectorType                        residual;
+    std::vector<double>               residual_norms;
+    dealii::ConditionalOStream        pcout;
+    double                            assembly_time         = 0.;
+    double                            solve_time            = 0.;
+    unsigned int                      all_newton_iterations = 0;
+  };
+
+  /**
+   * The solver the model's laws need: ElasticitySolver if every body is
+   * linear elastic (the small-strain solver, unchanged), else
+   * NonlinearElasticitySolver.
+   */
+  template <int dim>
+  std::unique_ptr<ElasticitySolver<dim>>
+  create_elasticity_solver(const SolidModel<dim> &model);
+} // namespace fsci::solid
+
+#endif
