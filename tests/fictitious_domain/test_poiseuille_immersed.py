@@ -320,7 +320,10 @@ def test_immersed_slabs_give_poiseuille_flow_of_the_effective_width(
     wall_drag = 2 * VISCOSITY * wall_velocity / (CELL_SIZE / 2) * LENGTH * THICKNESS
     driving_force = DRIVING_ACCELERATION * LENGTH * HEIGHT * THICKNESS
     expected_force = driving_force - wall_drag
-    assert history["time"][-1] == pytest.approx(END_TIME - TIME_STEP, rel=1e-9)
+    # One row per step, the last one's too (written at the end of the run).
+    steps = round(END_TIME / TIME_STEP)
+    assert len(history["time"]) == steps
+    assert history["time"] == pytest.approx(TIME_STEP * np.arange(1, steps + 1), rel=1e-9)
     assert abs(history["force_x"][-1] - expected_force) < FORCE_TOLERANCE * driving_force
     assert abs(history["force_y"][-1]) < FORCE_TOLERANCE * driving_force
     assert history["max_constraint_violation"][-1] < PROFILE_TOLERANCE * centreline

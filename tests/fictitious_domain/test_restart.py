@@ -9,8 +9,10 @@ by fictitiousDomainFoam, 50 steps of dt = 0.01 at once (0 -> 0.5), and as
 0 -> 0.25, then a restart (startFrom latestTime) 0.25 -> 0.5. Fields are
 written with 17 digits, so the restart reads exactly what it wrote.
 
-Asserted: U at 0.5 and the force history after 0.25 agree to 1e-10 of their
-largest values (the linear solvers' tolerance; measured in the message). A
+Asserted: force.csv has one row per completed step, the last step's
+included and none twice (the run to 0.25 ends with the row of 0.25, the
+restart's starts with 0.26); U at 0.5 and the force history after 0.25 agree
+to 1e-10 of their largest values (the linear solvers' tolerance; measured in the message). A
 restart without the multiplier file (the control) differs by far more than
 that (> 1e-4), which shows the multiplier is what carries the state.
 """
@@ -30,6 +32,7 @@ from openfoam_testing import (  # noqa: F401 (fixture)
 CASE_TEMPLATE = Path(__file__).resolve().parent / "moving_body"
 BLOCK_MESH = "/usr/bin/blockMesh"
 AGREEMENT = 1e-10
+TIME_STEP = 0.01  # the moving_body template's deltaT
 MOTION = """
         rotationCentre  (0.5 0.5 0);
         velocity
@@ -75,16 +78,27 @@ def force_rows(case_directory, start_time):
     return np.array([[float(x) for x in row] for row in rows])
 
 
+def assert_one_row_per_step(rows, start_time, end_time):
+    """The rows' times are the steps' t_k = start + k dt, k = 1 .. n, once each."""
+    steps = round((end_time - start_time) / TIME_STEP)
+    expected = start_time + TIME_STEP * np.arange(1, steps + 1)
+    assert rows.shape[0] == steps, (rows.shape[0], steps)
+    assert np.allclose(rows[:, 0], expected, rtol=0, atol=1e-12), rows[:, 0]
+
+
 def restarted_run(tmp_path, environment, solver_path, name, keep_multiplier):
     case_directory = tmp_path / name
     prepare(case_directory, environment)
     run_to(case_directory, environment, solver_path, 0.25)
+    assert_one_row_per_step(force_rows(case_directory, 0), 0, 0.25)
     multiplier = case_directory / "0.25" / "body:multiplier"
     assert multiplier.is_file()
     if not keep_multiplier:
         multiplier.unlink()
     run_to(case_directory, environment, solver_path, 0.5)
-    return read_internal_vector_field(case_directory / "0.5" / "U"), force_rows(case_directory, 0.25)
+    restarted_rows = force_rows(case_directory, 0.25)
+    assert_one_row_per_step(restarted_rows, 0.25, 0.5)
+    return read_internal_vector_field(case_directory / "0.5" / "U"), restarted_rows
 
 
 def test_a_restart_continues_the_run_to_solver_tolerance(
@@ -95,6 +109,7 @@ def test_a_restart_continues_the_run_to_solver_tolerance(
     run_to(whole, openfoam_environment, solver_path, 0.5)
     velocity = read_internal_vector_field(whole / "0.5" / "U")
     forces = force_rows(whole, 0)
+    assert_one_row_per_step(forces, 0, 0.5)
     forces_after = forces[forces[:, 0] > 0.25 + 1e-9]
 
     def differences(restarted_velocity, restarted_forces):

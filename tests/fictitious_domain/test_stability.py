@@ -17,7 +17,10 @@ is the solver's last-good-state write.
     written state of the step before has max |U| <= 1000;
   - without limits the run goes on until the velocity is NaN: the reason is
     "non-finite velocity U" and the written state is finite;
-  - on two ranks the run stops at the same step with the same line.
+  - on two ranks the run stops at the same step with the same line;
+  - the last good state has its uniform/time (time index and deltaT of that
+    step), so a restart from it (startFrom latestTime) repeats the failed
+    step: the same failed time, and the same max |U| to 1e-6.
 """
 
 import re
@@ -117,6 +120,22 @@ def test_a_velocity_beyond_the_limit_stops_the_run_with_the_last_good_state(
     speed = np.linalg.norm(velocity, axis=1).max()
     assert 30 < speed <= SPEED_LIMIT, speed
     print(f"limit: failed at t = {failed_time:g} ({reason}); last good max |U| = {speed:.3g}")
+
+    last_good = failed_time - TIME_STEP
+    time_dict = (directory / f"{last_good:g}" / "uniform" / "time").read_text()
+    index = re.search(r"^index\s+(\S+);", time_dict, flags=re.MULTILINE)
+    delta_t = re.search(r"^deltaT\s+(\S+);", time_dict, flags=re.MULTILINE)
+    assert index and int(index.group(1)) == round(last_good / TIME_STEP), time_dict
+    assert delta_t and abs(float(delta_t.group(1)) / TIME_STEP - 1) < 1e-12, time_dict
+    status, restart_log = run_logged([str(solver_path)], directory, openfoam_environment)
+    assert status == 3, f"restart: exit code {status}:\n{restart_log[-3000:]}"
+    [(restart_time, restart_reason)] = UNSTABLE_LINE.findall(restart_log)
+    assert abs(float(restart_time) - failed_time) < 1e-9, (restart_time, failed_time)
+    restart_match = re.fullmatch(r"max \|U\| (\S+) exceeds maxVelocity 1000", restart_reason)
+    assert restart_match, restart_reason
+    difference = abs(float(restart_match.group(1)) / float(match.group(1)) - 1)
+    print(f"restart from t = {last_good:g}: failed at t = {restart_time}, max |U| differs by {difference:.1e}")
+    assert difference < 1e-6, (restart_reason, reason)
 
 
 def test_a_nan_stops_the_run_with_the_last_good_state(

@@ -89,7 +89,8 @@ def test_the_heat_flow_of_the_slabs_is_the_conducted_heat(
     conducted = (HOT - COLD) / gap * FACE_AREA  # k = 1
     times, hot = heat_flow(case_directory, "hot")
     _, cold = heat_flow(case_directory, "cold")
-    assert np.allclose(times, np.arange(1, 30))
+    # One row per step of dt = 1, the last one (t = endTime = 30) included.
+    assert np.array_equal(times, np.arange(1, 31)), times
     hot_error = abs(hot[-1] / conducted - 1)
     cold_error = abs(-cold[-1] / conducted - 1)
     print(
@@ -152,6 +153,7 @@ hotBody
         error = np.abs(temperature[full] - (1 + time)).max()
         assert error < 1e-5, (time, error)
     times, flow = heat_flow(case_directory, "hotBody")
-    assert np.allclose(times, np.arange(1, 50) * 0.01) and np.isfinite(flow).all()
+    # One row per step, the last one (t = 0.5) included.
+    assert np.allclose(times, np.arange(1, 51) * 0.01) and np.isfinite(flow).all()
     # The body heats the colder fluid: the heat it has given, int Q dt.
     assert np.sum(flow) * 0.01 > 0

@@ -6,6 +6,7 @@
 #include "transfer_lib/projection/cell_functions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -81,6 +82,181 @@ namespace fsci::transfer
         .count();
     }
 
+    // The broad phase against boxes that never move (the cells of the
+    // polyhedral side): a uniform grid over them, built once, so that a
+    // moving mesh's update_points costs time in proportion to its own cells
+    // and not to the fluid mesh's (CGAL's box_intersection_d sorts both
+    // sets on every call). Every fixed box is filed in the one bin of its
+    // lower corner, and a moving box looks in the bins from its lower
+    // corner less the largest fixed box to its upper corner, so that it
+    // meets every fixed box that may overlap it exactly once. Reports
+    // exactly the pairs of closed boxes that overlap, as overlapping_boxes
+    // does, in the same order.
+    class FixedBoxGrid
+    {
+    public:
+      FixedBoxGrid() = default;
+
+      explicit FixedBoxGrid(const BoxSet &fixed)
+          : dim(fixed.dim)
+          , n_fixed(fixed.size())
+      {
+        const Index n = fixed.size();
+        if (n == 0)
+          return;
+        // Bins of the mean box extent (about one box per bin on a uniform
+        // mesh), and at most 2 bins per box on a graded one.
+        std::array<double, 3> mean_extent{};
+        for (int d = 0; d < dim; ++d)
+          {
+            lower[d]     = std::numeric_limits<double>::max();
+            double upper = -std::numeric_limits<double>::max();
+            for (Index b = 0; b < n; ++b)
+              {
+                const double extent_b =
+                  fixed.upper[b * dim + d] - fixed.lower[b * dim + d];
+                lower[d] = std::min(lower[d], fixed.lower[b * dim + d]);
+                upper    = std::max(upper, fixed.upper[b * dim + d]);
+                mean_extent[d] += extent_b;
+                largest_extent[d] = std::max(largest_extent[d], extent_b);
+              }
+            mean_extent[d] /= n;
+            extent[d] = upper - lower[d];
+            // A margin for the round-off of the differences: a wider search
+            // costs box tests, never a pair.
+            largest_extent[d] *= 1.0 + 1e-9;
+          }
+        for (double scale = 1.0;; scale *= 1.5)
+          {
+            double total = 1.0;
+            for (int d = 0; d < dim; ++d)
+              {
+                const double size = scale * mean_extent[d];
+                bins[d] =
+                  size > 0.0 ?
+                    static_cast<Index>(std::min(extent[d] / size, 1e6)) + 1 :
+                    1;
+                total *= bins[d];
+              }
+            if (total <= 2.0 * n + 1.0)
+              break;
+          }
+        Index n_bins = 1;
+        for (int d = 0; d < dim; ++d)
+          n_bins *= bins[d];
+        // Boxes by bin (counting sort, boxes in increasing order within a
+        // bin), with their coordinates next to each other for the search.
+        std::vector<Index> bin_of_box(n);
+        bin_offsets.assign(n_bins + 1, 0);
+        for (Index b = 0; b < n; ++b)
+          {
+            Index bin = 0;
+            for (int d = dim - 1; d >= 0; --d)
+              bin = bin * bins[d] + coordinate_bin(d, fixed.lower[b * dim + d]);
+            bin_of_box[b] = bin;
+            ++bin_offsets[bin + 1];
+          }
+        std::partial_sum(bin_offsets.begin(),
+                         bin_offsets.end(),
+                         bin_offsets.begin());
+        std::vector<Index> fill(bin_offsets.begin(), bin_offsets.end() - 1);
+        bin_boxes.resize(n);
+        bin_lower.resize(static_cast<std::size_t>(n) * dim);
+        bin_upper.resize(bin_lower.size());
+        for (Index b = 0; b < n; ++b)
+          {
+            const Index k = fill[bin_of_box[b]]++;
+            bin_boxes[k]  = b;
+            for (int d = 0; d < dim; ++d)
+              {
+                bin_lower[k * dim + d] = fixed.lower[b * dim + d];
+                bin_upper[k * dim + d] = fixed.upper[b * dim + d];
+              }
+          }
+      }
+
+      // The (fixed, moving) pairs of overlapping boxes as CandidatePairs
+      // with the fixed box as the target (or as the source), sorted by
+      // target, then source.
+      std::vector<CandidatePair>
+      overlapping(const BoxSet &moving, bool fixed_is_target) const
+      {
+        // (moving, fixed) in increasing order of both: the moving boxes in
+        // turn, the few fixed boxes of each sorted.
+        std::vector<CandidatePair> pairs;
+        if (bin_boxes.empty())
+          return pairs;
+        for (Index m = 0; m < moving.size(); ++m)
+          {
+            const double        *m_lower    = &moving.lower[m * dim];
+            const double        *m_upper    = &moving.upper[m * dim];
+            const std::size_t    first_pair = pairs.size();
+            std::array<Index, 3> first{}, last{};
+            for (int d = 0; d < dim; ++d)
+              {
+                first[d] = coordinate_bin(d, m_lower[d] - largest_extent[d]);
+                last[d]  = coordinate_bin(d, m_upper[d]);
+              }
+            for (Index k = first[2]; k <= last[2]; ++k)
+              for (Index j = first[1]; j <= last[1]; ++j)
+                {
+                  const Index row = bins[0] * (j + bins[1] * k);
+                  for (Index e = bin_offsets[row + first[0]];
+                       e < bin_offsets[row + last[0] + 1];
+                       ++e)
+                    {
+                      bool overlap = true;
+                      for (int d = 0; d < dim; ++d)
+                        overlap = overlap &&
+                                  bin_lower[e * dim + d] <= m_upper[d] &&
+                                  m_lower[d] <= bin_upper[e * dim + d];
+                      if (overlap)
+                        pairs.push_back({m, bin_boxes[e]});
+                    }
+                }
+            std::sort(pairs.begin() + first_pair,
+                      pairs.end(),
+                      [](const CandidatePair &a, const CandidatePair &b) {
+                        return a.source < b.source;
+                      });
+          }
+        if (!fixed_is_target)
+          return pairs;
+        // By fixed box (a stable counting sort keeps the moving boxes of
+        // each in order): O(fixed boxes + pairs), cheaper than a sort.
+        std::vector<Index> offsets(n_fixed + 1, 0);
+        for (const CandidatePair &pair : pairs)
+          ++offsets[pair.source + 1];
+        std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+        std::vector<CandidatePair> by_fixed(pairs.size());
+        for (const CandidatePair &pair : pairs)
+          by_fixed[offsets[pair.source]++] = {pair.source, pair.target};
+        return by_fixed;
+      }
+
+    private:
+      // The bin of coordinate x in direction d (clamped to the grid: a
+      // coordinate below or above it is in the first or last bin, which is
+      // where the fixed boxes it may meet are filed).
+      Index
+      coordinate_bin(int d, double x) const
+      {
+        if (!(x > lower[d]))
+          return 0;
+        const double relative = (x - lower[d]) / extent[d] * bins[d];
+        return std::min(static_cast<Index>(std::min(relative, 1e9)),
+                        bins[d] - 1);
+      }
+
+      int                   dim     = 0;
+      Index                 n_fixed = 0;
+      std::array<double, 3> lower{}, extent{}, largest_extent{};
+      std::array<Index, 3>  bins{1, 1, 1};
+      std::vector<Index>    bin_offsets;          // n_bins + 1
+      std::vector<Index>    bin_boxes;            // the fixed boxes by bin
+      std::vector<double>   bin_lower, bin_upper; // their corners
+    };
+
     // A mesh with a cell-wise P0 space: what the projection needs of it,
     // computed once (its cells never move).
     struct PolyhedralSide
@@ -92,6 +268,7 @@ namespace fsci::transfer
       std::vector<HalfSpace3> half_spaces_3;
       std::vector<double>     measures;
       BoxSet                  boxes;
+      FixedBoxGrid            grid; // of boxes
 
       Index
       n_cells() const
@@ -108,6 +285,7 @@ namespace fsci::transfer
       side.name               = mesh.name;
       side.measures           = cell_measures(mesh, threads);
       side.boxes              = bounding_boxes(mesh, box_enlargement, threads);
+      side.grid               = FixedBoxGrid(side.boxes);
       side.half_space_offsets = mesh.cell_offsets;
       const Index n_cells     = mesh.n_cells();
       if (mesh.dim == 2)
@@ -661,11 +839,97 @@ namespace fsci::transfer
     double
     integrate_pair(Index target, Index source, double *local) const;
 
+    // A solid cell of a pair with a polyhedral side, in its local frame:
+    // what all its pairs share, prepared once for them.
+    struct SolidCell
+    {
+      Point         origin;
+      LocalCell     cell;
+      CellFunctions nodal;
+    };
+    SolidCell
+    solid_cell(Index cell) const;
+    // The pair of that solid cell and a polyhedral cell, as integrate_pair.
+    double
+    integrate_with_polyhedral_cell(const SolidCell &solid,
+                                   Index            polyhedral_cell,
+                                   double          *local) const;
+
     // The whole assembly; with `reuse`, keeps the matrices' storage when the
     // sparsity pattern comes out the same.
     void
     assemble(bool reuse);
   };
+
+  L2Projection::Implementation::SolidCell
+  L2Projection::Implementation::solid_cell(Index cell) const
+  {
+    const bool               solid_is_source = target_space == Space::cellwise;
+    const FiniteElementMesh &solid =
+      solid_is_source ? source_nodal.mesh : target_nodal.mesh;
+    SolidCell result;
+    result.origin = first_node(solid, cell);
+    result.cell   = local_cell(solid, cell, result.origin);
+    if (solid_is_source)
+      result.nodal = internal::nodal_functions(result.cell.type,
+                                               dim,
+                                               result.cell.nodes.data(),
+                                               false);
+    else
+      {
+        const Index dual_index = target_nodal.dual_index[cell];
+        result.nodal =
+          internal::nodal_functions(result.cell.type,
+                                    dim,
+                                    result.cell.nodes.data(),
+                                    true,
+                                    dual_index >= 0 ?
+                                      &target_nodal.dual[dual_index] :
+                                      nullptr);
+      }
+    return result;
+  }
+
+  double
+  L2Projection::Implementation::integrate_with_polyhedral_cell(
+    const SolidCell &solid,
+    Index            polyhedral_cell,
+    double          *local) const
+  {
+    // A solid cell clipped by a fluid cell, whose planes are moved into the
+    // frame of the solid cell.
+    const bool solid_is_source = target_space == Space::cellwise;
+    const int  n_functions     = solid.nodal.n_functions;
+    std::fill(local, local + n_functions, 0.0);
+    HalfSpace2 cell_planes_2[max_cell_planes];
+    HalfSpace3 cell_planes_3[max_cell_planes];
+    const int  n_planes =
+      local_planes(solid_is_source ? target_cellwise : source_cellwise,
+                   polyhedral_cell,
+                   solid.origin,
+                   cell_planes_2,
+                   cell_planes_3);
+    const CellFunctions  constant = internal::constant_function();
+    const CellFunctions &target_functions =
+      solid_is_source ? constant : solid.nodal;
+    const CellFunctions &source_functions =
+      solid_is_source ? solid.nodal : constant;
+    double measure = 0.0;
+    for (int s = 0; s < solid.cell.split.n_simplices; ++s)
+      {
+        Point corners[4];
+        simplex_corners(solid.cell, s, corners);
+        measure += clip_and_integrate(corners,
+                                      dim,
+                                      cell_planes_2,
+                                      cell_planes_3,
+                                      n_planes,
+                                      target_functions,
+                                      source_functions,
+                                      local);
+      }
+    return measure;
+  }
 
   double
   L2Projection::Implementation::integrate_pair(Index   target,
@@ -678,56 +942,12 @@ namespace fsci::transfer
     double measure = 0.0;
     if (target_space == Space::cellwise || source_space == Space::cellwise)
       {
-        // A solid cell clipped by a fluid cell, whose planes are moved into
-        // the frame of the solid cell.
-        HalfSpace2 cell_planes_2[max_cell_planes];
-        HalfSpace3 cell_planes_3[max_cell_planes];
         const bool solid_is_source = target_space == Space::cellwise;
-        const FiniteElementMesh &solid =
-          solid_is_source ? source_nodal.mesh : target_nodal.mesh;
-        const Index     solid_cell = solid_is_source ? source : target;
-        const Point     origin     = first_node(solid, solid_cell);
-        const LocalCell cell       = local_cell(solid, solid_cell, origin);
-        const int       n_planes =
-          local_planes(solid_is_source ? target_cellwise : source_cellwise,
-                       solid_is_source ? target : source,
-                       origin,
-                       cell_planes_2,
-                       cell_planes_3);
-        CellFunctions constant = internal::constant_function();
-        CellFunctions nodal;
-        if (solid_is_source)
-          nodal =
-            internal::nodal_functions(cell.type, dim, cell.nodes.data(), false);
-        else
-          {
-            const Index dual_index = target_nodal.dual_index[target];
-            nodal                  = internal::nodal_functions(cell.type,
-                                              dim,
-                                              cell.nodes.data(),
-                                              true,
-                                              dual_index >= 0 ?
-                                                                 &target_nodal.dual[dual_index] :
-                                                                 nullptr);
-          }
-        const CellFunctions &target_functions =
-          solid_is_source ? constant : nodal;
-        const CellFunctions &source_functions =
-          solid_is_source ? nodal : constant;
-        for (int s = 0; s < cell.split.n_simplices; ++s)
-          {
-            Point corners[4];
-            simplex_corners(cell, s, corners);
-            measure += clip_and_integrate(corners,
-                                          dim,
-                                          cell_planes_2,
-                                          cell_planes_3,
-                                          n_planes,
-                                          target_functions,
-                                          source_functions,
-                                          local);
-          }
-        return measure;
+        return integrate_with_polyhedral_cell(solid_cell(solid_is_source ?
+                                                           source :
+                                                           target),
+                                              solid_is_source ? target : source,
+                                              local);
       }
 
     // Nodal to nodal: every source sub-simplex clipped by every target
@@ -795,8 +1015,13 @@ namespace fsci::transfer
       target_space == Space::cellwise ? target_cellwise.boxes :
       source_space == Space::nodal    ? target_boxes_of_nodal :
                                         moving_boxes;
+    // A polyhedral side is fixed: its grid, built once, serves every call.
     const std::vector<CandidatePair> candidates =
-      overlapping_boxes(target_boxes, source_boxes, threads);
+      target_space == Space::cellwise ?
+        target_cellwise.grid.overlapping(source_boxes, true) :
+      source_space == Space::cellwise ?
+        source_cellwise.grid.overlapping(target_boxes, false) :
+        overlapping_boxes(target_boxes, source_boxes, threads);
     statistics.candidates = static_cast<std::int64_t>(candidates.size());
     statistics.broad_phase_seconds = seconds_since(broad_start);
 
@@ -815,18 +1040,67 @@ namespace fsci::transfer
 
     FirstException failure;
 
+    if (target_space == Space::cellwise || source_space == Space::cellwise)
+      {
+        // The pairs of each solid cell together, so that its local frame
+        // and basis are prepared once for all of them (each pair's block is
+        // the same as integrate_pair's: the same operations).
+        const bool  solid_is_source = target_space == Space::cellwise;
+        const Index n_solid = solid_is_source ? source_nodal.mesh.n_cells() :
+                                                target_nodal.mesh.n_cells();
+        std::vector<Index> solid_offsets(n_solid + 1, 0);
+        for (const CandidatePair &pair : candidates)
+          ++solid_offsets[(solid_is_source ? pair.source : pair.target) + 1];
+        std::partial_sum(solid_offsets.begin(),
+                         solid_offsets.end(),
+                         solid_offsets.begin());
+        std::vector<std::size_t> solid_pairs(n_pairs);
+        {
+          std::vector<Index> fill(solid_offsets.begin(),
+                                  solid_offsets.end() - 1);
+          for (std::size_t p = 0; p < n_pairs; ++p)
+            solid_pairs[fill[solid_is_source ? candidates[p].source :
+                                               candidates[p].target]++] = p;
+        }
+
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 16)
+        for (Index cell = 0; cell < n_solid; ++cell)
+          if (solid_offsets[cell] < solid_offsets[cell + 1])
+            try
+              {
+                const SolidCell solid = solid_cell(cell);
+                for (Index k = solid_offsets[cell]; k < solid_offsets[cell + 1];
+                     ++k)
+                  {
+                    const std::size_t p = solid_pairs[k];
+                    pair_measures[p] =
+                      integrate_with_polyhedral_cell(solid,
+                                                     solid_is_source ?
+                                                       candidates[p].target :
+                                                       candidates[p].source,
+                                                     &blocks[block_offsets[p]]);
+                  }
+              }
+            catch (...)
+              {
+                failure.capture(solid_pairs[solid_offsets[cell]]);
+              }
+      }
+    else
+      {
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
-    for (std::size_t p = 0; p < n_pairs; ++p)
-      try
-        {
-          pair_measures[p] = integrate_pair(candidates[p].target,
-                                            candidates[p].source,
-                                            &blocks[block_offsets[p]]);
-        }
-      catch (...)
-        {
-          failure.capture(p);
-        }
+        for (std::size_t p = 0; p < n_pairs; ++p)
+          try
+            {
+              pair_measures[p] = integrate_pair(candidates[p].target,
+                                                candidates[p].source,
+                                                &blocks[block_offsets[p]]);
+            }
+          catch (...)
+            {
+              failure.capture(p);
+            }
+      }
     failure.rethrow();
     statistics.intersection_seconds = seconds_since(intersection_start);
 
@@ -898,11 +1172,14 @@ namespace fsci::transfer
                             target_nodal.node_local[k]);
             else
               gather_cell(row, 0);
-            std::stable_sort(gathered.begin(),
-                             gathered.end(),
-                             [](const auto &a, const auto &b) {
-                               return a.first < b.first;
-                             });
+            // A row has a few dozen entries: an insertion sort (stable, so
+            // the same order as std::stable_sort) spares the buffer that
+            // std::stable_sort allocates for every row.
+            for (std::size_t k = 1; k < gathered.size(); ++k)
+              for (std::size_t i = k;
+                   i > 0 && gathered[i].first < gathered[i - 1].first;
+                   --i)
+                std::swap(gathered[i], gathered[i - 1]);
             std::int64_t count = 0;
             for (std::size_t k = 0; k < gathered.size(); ++k)
               {

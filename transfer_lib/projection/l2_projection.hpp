@@ -49,9 +49,17 @@
 // unbounded. Uncovered dofs have empty rows of T (their rows of B are kept),
 // are counted by uncovered_target_dofs() and reported in warnings().
 //
-// Threads. The broad phase, the clipping and the row assembly run on
-// options.threads threads; every floating-point sum is done in an order that
-// does not depend on the number of threads, so the matrices are identical.
+// Broad phase. Against a polyhedral (fluid) side, whose cells never move, a
+// uniform grid of its cells' boxes built once serves every assembly, so that
+// update_points costs time in proportion to the moving mesh; nodal_to_nodal
+// uses CGAL's box_intersection_d. Both report the same candidate pairs (the
+// closed boxes that overlap) in the same order.
+//
+// Threads. The broad phase between two finite element meshes, the clipping
+// and the row assembly run on options.threads threads (the grid search is
+// serial: it is a small part); every floating-point sum is done in an order
+// that does not depend on the number of threads, so the matrices are
+// identical.
 #pragma once
 
 #include "transfer_lib/mesh/mesh.hpp"

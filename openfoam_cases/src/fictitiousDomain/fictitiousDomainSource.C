@@ -82,6 +82,10 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
     ),
     overlapCheck_(),
     lastTimeIndex_(-1),
+    lastTime_(0),
+    pendingReaction_(),
+    pendingTimeIndex_(-1),
+    writtenTimeIndex_(-1),
     forceFile_()
 {
     read(dict);
@@ -170,58 +174,122 @@ void Foam::fv::fictitiousDomainSource::copyCellData()
 }
 
 
+Foam::fv::fictitiousDomainSource::~fictitiousDomainSource()
+{
+    // The run ended (normally: a fatal error or an unstable exit leaves
+    // without destructors, and its failed step gets no row) after the step
+    // of the pending reaction.
+    writeRow(pendingTimeIndex_, lastTime_, pendingReaction_);
+}
+
+
+fsci::fluid::ConstraintReaction Foam::fv::fictitiousDomainSource::reaction
+(
+    const volVectorField& U
+) const
+{
+    // vector is three contiguous scalars.
+    const std::vector<double> penalty =
+        body_->penalty(penaltyFactor_, mesh_.time().deltaTValue(), viscosity_);
+    fsci::fluid::ConstraintReaction result = body_->reaction_after_update
+    (
+        reinterpret_cast<const double*>(U.primitiveField().cdata()),
+        penalty
+    );
+    const fsci::fluid::Vector& force = result.force;
+    const fsci::fluid::Vector& torque = result.torque;
+    const vector totalForce =
+        rho_*returnReduce(vector(force[0], force[1], force[2]), sumOp<vector>());
+    const vector totalTorque =
+        rho_*returnReduce(vector(torque[0], torque[1], torque[2]), sumOp<vector>());
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        result.force[d] = totalForce[d];
+        result.torque[d] = totalTorque[d];
+    }
+    result.largest_violation =
+        returnReduce(result.largest_violation, maxOp<scalar>());
+    return result;
+}
+
+
+void Foam::fv::fictitiousDomainSource::writeRow
+(
+    const label timeIndex,
+    const scalar time,
+    const fsci::fluid::ConstraintReaction& reaction
+)
+{
+    if (timeIndex <= writtenTimeIndex_)
+    {
+        return;
+    }
+    writtenTimeIndex_ = timeIndex;
+    if (!forceFile_.valid())
+    {
+        return;
+    }
+    forceFile_() << time;
+    for (const double x : reaction.force)
+    {
+        forceFile_() << ',' << x;
+    }
+    for (const double x : reaction.torque)
+    {
+        forceFile_() << ',' << x;
+    }
+    forceFile_() << ',' << reaction.largest_violation;
+    // The body has not moved on since that step: its pose then.
+    const fsci::fluid::RigidPose& pose = body_->pose();
+    for (const double x : pose.rotation_centre)
+    {
+        forceFile_() << ',' << x;
+    }
+    for (const double x : pose.rotation)
+    {
+        forceFile_() << ',' << x;
+    }
+    forceFile_() << endl;
+}
+
+
+void Foam::fv::fictitiousDomainSource::correct(volVectorField& U)
+{
+    // Before the first addSup of a step U is still the last step's.
+    if (mesh_.time().timeIndex() != lastTimeIndex_)
+    {
+        return;
+    }
+    pendingReaction_ = reaction(U);
+    pendingTimeIndex_ = lastTimeIndex_;
+}
+
+
 void Foam::fv::fictitiousDomainSource::updateMultiplier
 (
     const volVectorField& U
 )
 {
     const Time& time = mesh_.time();
-    const bool firstCall = lastTimeIndex_ < 0;
     const bool newTimeStep = time.timeIndex() != lastTimeIndex_;
-    lastTimeIndex_ = time.timeIndex();
-
-    // vector is three contiguous scalars.
-    const double* velocity =
-        reinterpret_cast<const double*>(U.primitiveField().cdata());
-    const std::vector<double> penalty =
-        body_->penalty(penaltyFactor_, time.deltaTValue(), viscosity_);
-    const scalar violation = returnReduce
-    (
-        body_->update_multiplier(velocity, penalty),
-        maxOp<scalar>()
-    );
 
     // On the first outer iteration of a time step, U is the last step's
-    // solution and the updated multiplier its whole constraint force. The
-    // body has not moved yet: the torque is about its centre at that time.
-    if (newTimeStep && !firstCall)
+    // solution and the Uzawa step below makes the multiplier its whole
+    // constraint force: the row of that step. The body has not moved yet:
+    // the torque is about its centre at that time.
+    if (newTimeStep && lastTimeIndex_ >= 0)
     {
-        const fsci::fluid::Vector force = body_->total_force();
-        const fsci::fluid::Vector torque = body_->total_torque();
-        const vector totalForce =
-            rho_*returnReduce(vector(force[0], force[1], force[2]), sumOp<vector>());
-        const vector totalTorque =
-            rho_*returnReduce(vector(torque[0], torque[1], torque[2]), sumOp<vector>());
-        if (forceFile_.valid())
-        {
-            forceFile_()
-                << time.value() - time.deltaTValue() << ','
-                << totalForce.x() << ',' << totalForce.y() << ','
-                << totalForce.z() << ',' << totalTorque.x() << ','
-                << totalTorque.y() << ',' << totalTorque.z() << ','
-                << violation;
-            const fsci::fluid::RigidPose& pose = body_->pose();
-            for (const double x : pose.rotation_centre)
-            {
-                forceFile_() << ',' << x;
-            }
-            for (const double x : pose.rotation)
-            {
-                forceFile_() << ',' << x;
-            }
-            forceFile_() << endl;
-        }
+        writeRow(lastTimeIndex_, lastTime_, reaction(U));
     }
+    lastTimeIndex_ = time.timeIndex();
+    lastTime_ = time.value();
+
+    // vector is three contiguous scalars.
+    body_->update_multiplier
+    (
+        reinterpret_cast<const double*>(U.primitiveField().cdata()),
+        body_->penalty(penaltyFactor_, time.deltaTValue(), viscosity_)
+    );
 
     if (newTimeStep && !body_->is_fixed())
     {

@@ -34,9 +34,14 @@ Description
       the largest |U - u_s| over the covered cells (the constraint
       residual), then the body's pose: the rotation centre c(t) (moved with
       the translation) and the rotation vector int omega dt (axis times
-      angle). The row of a time step is written at the start of the next
-      one, when the multiplier update has taken that step's solution in, so
-      the last step of a run has no row;
+      angle). One row per completed time step, with the multiplier of the
+      Uzawa step on that step's solution: written at the start of the next
+      step (when that update is taken), and for the last step of a run,
+      which has no next one, at the end of the run from the velocity that
+      the solver last handed to correct(U) (pimpleFoam and
+      fictitiousDomainFoam call it after every velocity correction). A
+      failed run (fatal error, fictitiousDomainFoam's unstable exit) writes
+      no row for its failed step;
     - volVectorField <name>:solidVelocity (u_s, zero outside the body) at
       the write times;
     - volVectorField <name>:multiplier (lambda, m/s^2) at the write times,
@@ -140,12 +145,33 @@ class fictitiousDomainSource
 
     // Time index of the last call of addSup: a new index starts a time step.
     label lastTimeIndex_;
+    // The time of that step, the time of its row.
+    scalar lastTime_;
+
+    // The reaction of the current step from its latest velocity (correct),
+    // for the row of the last step, which no next step writes.
+    fsci::fluid::ConstraintReaction pendingReaction_;
+    label pendingTimeIndex_;
+    // Time index of the last row written: one row per step.
+    label writtenTimeIndex_;
 
     autoPtr<OFstream> forceFile_;
 
     // The Uzawa step with the latest velocity, the force row, and on a new
     // time step the body's move.
     void updateMultiplier(const volVectorField& U);
+
+    // The reaction (rho times the kinematic one, summed over the ranks)
+    // after the Uzawa step with U.
+    fsci::fluid::ConstraintReaction reaction(const volVectorField& U) const;
+
+    // The row of the step with this time index, unless it is written.
+    void writeRow
+    (
+        const label timeIndex,
+        const scalar time,
+        const fsci::fluid::ConstraintReaction& reaction
+    );
 
     // chi_, forceDensity_ and multiplier_ from the body's current data.
     void copyCellData();
@@ -165,8 +191,15 @@ public:
     fictitiousDomainSource(const fictitiousDomainSource&) = delete;
     void operator=(const fictitiousDomainSource&) = delete;
 
+    // Writes the row of the last step (a run that ends normally).
+    virtual ~fictitiousDomainSource();
+
     // Incompressible (kinematic) momentum equation.
     virtual void addSup(fvMatrix<vector>& eqn, const label fieldi);
+
+    // After a velocity solve or correction: the reaction of the step so far.
+    using option::correct;
+    virtual void correct(volVectorField& U);
 
     virtual bool read(const dictionary& dict);
 };

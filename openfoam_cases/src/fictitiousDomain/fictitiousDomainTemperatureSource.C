@@ -54,6 +54,10 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
     ),
     lastTimeIndex_(-1),
     lastPenalty_(),
+    lastTime_(0),
+    pendingHeatFlow_(0),
+    pendingTimeIndex_(-1),
+    writtenTimeIndex_(-1),
     heatFlowFile_()
 {
     read(dict);
@@ -122,6 +126,59 @@ void Foam::fv::fictitiousDomainTemperatureSource::setNodalTemperature
 }
 
 
+Foam::fv::fictitiousDomainTemperatureSource::
+~fictitiousDomainTemperatureSource()
+{
+    // The run ended (normally: a fatal error or an unstable exit leaves
+    // without destructors) after the step of the pending heat flow.
+    writeRow(pendingTimeIndex_, lastTime_, pendingHeatFlow_);
+}
+
+
+Foam::scalar Foam::fv::fictitiousDomainTemperatureSource::heatFlow
+(
+    const volScalarField& T
+) const
+{
+    return heatCapacity_*returnReduce
+    (
+        body_->penalty_heat_flow(T.primitiveField().cdata(), lastPenalty_),
+        sumOp<scalar>()
+    );
+}
+
+
+void Foam::fv::fictitiousDomainTemperatureSource::writeRow
+(
+    const label timeIndex,
+    const scalar time,
+    const scalar heatFlow
+)
+{
+    if (timeIndex <= writtenTimeIndex_)
+    {
+        return;
+    }
+    writtenTimeIndex_ = timeIndex;
+    if (heatFlowFile_.valid())
+    {
+        heatFlowFile_() << time << ',' << heatFlow << endl;
+    }
+}
+
+
+void Foam::fv::fictitiousDomainTemperatureSource::correct(volScalarField& T)
+{
+    // Before the first addSup of a step T is still the last step's.
+    if (mesh_.time().timeIndex() != lastTimeIndex_)
+    {
+        return;
+    }
+    pendingHeatFlow_ = heatFlow(T);
+    pendingTimeIndex_ = lastTimeIndex_;
+}
+
+
 void Foam::fv::fictitiousDomainTemperatureSource::addSup
 (
     fvMatrix<scalar>& eqn,
@@ -130,26 +187,16 @@ void Foam::fv::fictitiousDomainTemperatureSource::addSup
 {
     const volScalarField& T = eqn.psi();
     const Time& time = mesh_.time();
-    const bool firstCall = lastTimeIndex_ < 0;
     const bool newTimeStep = time.timeIndex() != lastTimeIndex_;
-    lastTimeIndex_ = time.timeIndex();
 
     // On the first call of a time step T is the last step's solution: its
     // heat flow, with that step's penalty, before the body moves on.
-    if (newTimeStep && !firstCall)
+    if (newTimeStep && lastTimeIndex_ >= 0)
     {
-        const scalar heatFlow = heatCapacity_*returnReduce
-        (
-            body_->penalty_heat_flow(T.primitiveField().cdata(), lastPenalty_),
-            sumOp<scalar>()
-        );
-        if (heatFlowFile_.valid())
-        {
-            heatFlowFile_()
-                << time.value() - time.deltaTValue() << ',' << heatFlow
-                << endl;
-        }
+        writeRow(lastTimeIndex_, lastTime_, heatFlow(T));
     }
+    lastTimeIndex_ = time.timeIndex();
+    lastTime_ = time.value();
     if (newTimeStep && !body_->is_fixed())
     {
         fictitiousDomainMove(*body_, name_, time.value());

@@ -38,10 +38,12 @@ Description
     Reaction: the heat flow from the body into the fluid is the penalty
     source integrated, Q = rho c sum_c V_c r_c chi_c (T_s,c - T_c) (W; with
     rho and Cp from constant/transportProperties, else rho c = 1 and Q in
-    K m^3/s). Written per time step to
-    postProcessing/<name>/<startTime>/heatFlow.csv (time,heat_flow) at the
-    start of the next step, like the force of fictitiousDomainSource: the
-    last step of a run has no row.
+    K m^3/s). Written per completed time step to
+    postProcessing/<name>/<startTime>/heatFlow.csv (time,heat_flow), like
+    the force of fictitiousDomainSource: at the start of the next step, and
+    for the last step of a run at its end, from the temperature that the
+    solver last handed to correct(T) (fictitiousDomainFoam calls it after
+    every temperature solve).
 
     Written: the volField <name>:chi (covered fraction) at the write times.
 
@@ -115,8 +117,23 @@ class fictitiousDomainTemperatureSource
     label lastTimeIndex_;
     // The penalty of the last call, for the heat flow of its step.
     std::vector<double> lastPenalty_;
+    // The time of that step, the time of its row.
+    scalar lastTime_;
+
+    // The heat flow of the current step from its latest temperature
+    // (correct), for the row of the last step, which no next step writes.
+    scalar pendingHeatFlow_;
+    label pendingTimeIndex_;
+    // Time index of the last row written: one row per step.
+    label writtenTimeIndex_;
 
     autoPtr<OFstream> heatFlowFile_;
+
+    // rho c times the penalty's heat flow with T, summed over the ranks.
+    scalar heatFlow(const volScalarField& T) const;
+
+    // The row of the step with this time index, unless it is written.
+    void writeRow(const label timeIndex, const scalar time, const scalar heatFlow);
 
 public:
 
@@ -136,12 +153,19 @@ public:
     ) = delete;
     void operator=(const fictitiousDomainTemperatureSource&) = delete;
 
+    // Writes the row of the last step (a run that ends normally).
+    virtual ~fictitiousDomainTemperatureSource();
+
     // The coupler's entry: one temperature per node of the body mesh (K),
     // used from now on instead of `temperature`.
     void setNodalTemperature(std::vector<double> temperature);
 
     // Kinematic energy equation (divided by rho c).
     virtual void addSup(fvMatrix<scalar>& eqn, const label fieldi);
+
+    // After a temperature solve: the heat flow of the step so far.
+    using option::correct;
+    virtual void correct(volScalarField& T);
 
     virtual bool read(const dictionary& dict);
 };

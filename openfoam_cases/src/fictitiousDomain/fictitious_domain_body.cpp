@@ -85,9 +85,21 @@ namespace fsci::fluid
       return result;
     };
     // The nodes and weights above have 15 digits: 1e-13 of the scale is
-    // what the rule can promise.
+    // what the rule can promise. The scale is that of the whole interval,
+    // shared out over the panels by their width: a tolerance relative to a
+    // panel's own size would never be met next to a zero of f (a cosine
+    // crossing zero), where round-off is all that is left of the difference.
     constexpr double relative_tolerance = 1e-13;
-    constexpr int    deepest            = 40;
+    constexpr int    deepest            = 30;
+    constexpr int    first_panels       = 8;
+    std::array<Panel, first_panels> first;
+    double                          interval_scale = 0.0;
+    for (int i = 0; i < first_panels; ++i)
+      {
+        first[i] = panel(a + (b - a) * i / first_panels,
+                         a + (b - a) * (i + 1) / first_panels);
+        interval_scale += first[i].scale;
+      }
     const std::function<Vector(double, double, const Panel &, int)> refine =
       [&](const double left,
           const double right,
@@ -103,8 +115,9 @@ namespace fsci::fluid
           difference =
             std::max(difference, std::abs(halves[d] - whole.integral[d]));
         }
-      const double scale = std::max({whole.scale, lower.scale + upper.scale});
-      if (difference <= relative_tolerance * scale || depth >= deepest)
+      const double share = std::abs((right - left) / (b - a));
+      if (difference <= relative_tolerance * interval_scale * share ||
+          depth >= deepest)
         return halves;
       const Vector l = refine(left, middle, lower, depth + 1);
       const Vector u = refine(middle, right, upper, depth + 1);
@@ -112,13 +125,12 @@ namespace fsci::fluid
     };
     // Eight panels to start with, so that a function that vanishes at the
     // first panel's nodes (a sine over whole periods) is not taken for zero.
-    constexpr int first_panels = 8;
-    Vector        total{};
+    Vector total{};
     for (int i = 0; i < first_panels; ++i)
       {
         const double left  = a + (b - a) * i / first_panels;
         const double right = a + (b - a) * (i + 1) / first_panels;
-        const Vector part  = refine(left, right, panel(left, right), 0);
+        const Vector part  = refine(left, right, first[i], 0);
         for (int d = 0; d < 3; ++d)
           total[d] += part[d];
       }
@@ -215,7 +227,7 @@ namespace fsci::fluid
     measure =
       projection->overlap_measure() + projection->uncovered_source_measure();
     lambda.assign(3 * volumes.size(), 0.0);
-    recompute_cell_data();
+    recompute_cell_data(moved_body.points);
   }
 
   RigidPose
@@ -308,7 +320,7 @@ namespace fsci::fluid
   }
 
   void
-  FictitiousDomainBody::recompute_cell_data()
+  FictitiousDomainBody::recompute_cell_data(const std::vector<double> &points)
   {
     // D_c / |c| unclamped (covered_fraction() clamps to [0, 1]), so that
     // an overlapping body mesh shows as chi > 1.
@@ -340,8 +352,8 @@ namespace fsci::fluid
     recompute_temperature();
     if (motion.is_fixed())
       return;
-    const std::vector<double> velocity_per_cell = projection->apply(
-      nodal_velocities(moved_points(current_pose), current_pose), dim);
+    const std::vector<double> velocity_per_cell =
+      projection->apply(nodal_velocities(points, current_pose), dim);
     for (std::size_t c = 0; c < chi.size(); ++c)
       for (int d = 0; d < dim; ++d)
         solid_cell_velocity[3 * c + d] = velocity_per_cell[dim * c + d];
@@ -400,9 +412,10 @@ namespace fsci::fluid
   {
     if (motion.is_fixed() || time == current_pose.time)
       return;
-    current_pose = pose_at(time);
-    projection->update_points(moved_points(current_pose));
-    recompute_cell_data();
+    current_pose                     = pose_at(time);
+    const std::vector<double> points = moved_points(current_pose);
+    projection->update_points(points);
+    recompute_cell_data(points);
   }
 
   std::vector<double>
@@ -429,6 +442,20 @@ namespace fsci::fluid
   }
 
   double
+  FictitiousDomainBody::updated_multiplier(const std::size_t c,
+                                           const double     *fluid_velocity,
+                                           const std::vector<double> &penalty,
+                                           double *updated) const
+  {
+    Vector violation;
+    for (int d = 0; d < 3; ++d)
+      violation[d] = fluid_velocity[3 * c + d] - solid_cell_velocity[3 * c + d];
+    for (int d = 0; d < 3; ++d)
+      updated[d] = lambda[3 * c + d] + penalty[c] * violation[d];
+    return norm(violation);
+  }
+
+  double
   FictitiousDomainBody::update_multiplier(const double *fluid_velocity,
                                           const std::vector<double> &penalty)
   {
@@ -437,15 +464,42 @@ namespace fsci::fluid
       {
         if (chi[c] == 0.0)
           continue;
-        Vector violation;
+        double updated[3];
+        largest_violation =
+          std::max(largest_violation,
+                   updated_multiplier(c, fluid_velocity, penalty, updated));
         for (int d = 0; d < 3; ++d)
-          violation[d] =
-            fluid_velocity[3 * c + d] - solid_cell_velocity[3 * c + d];
-        largest_violation = std::max(largest_violation, norm(violation));
-        for (int d = 0; d < 3; ++d)
-          lambda[3 * c + d] += penalty[c] * violation[d];
+          lambda[3 * c + d] = updated[d];
       }
     return largest_violation;
+  }
+
+  ConstraintReaction
+  FictitiousDomainBody::reaction_after_update(
+    const double              *fluid_velocity,
+    const std::vector<double> &penalty) const
+  {
+    // As total_force() and total_torque() sum: every cell for the force,
+    // the covered ones for the torque (uncovered cells add exact zeros).
+    ConstraintReaction reaction;
+    for (std::size_t c = 0; c < chi.size(); ++c)
+      {
+        double updated[3] = {lambda[3 * c],
+                             lambda[3 * c + 1],
+                             lambda[3 * c + 2]};
+        if (chi[c] != 0.0)
+          reaction.largest_violation =
+            std::max(reaction.largest_violation,
+                     updated_multiplier(c, fluid_velocity, penalty, updated));
+        for (int d = 0; d < 3; ++d)
+          reaction.force[d] += chi[c] * updated[d] * volumes[c];
+        if (chi[c] == 0.0)
+          continue;
+        const Vector moment = torque_of(c, updated);
+        for (int d = 0; d < 3; ++d)
+          reaction.torque[d] += moment[d];
+      }
+    return reaction;
   }
 
   void
@@ -477,22 +531,33 @@ namespace fsci::fluid
   }
 
   Vector
-  FictitiousDomainBody::total_torque() const
+  FictitiousDomainBody::torque_of(const std::size_t c,
+                                  const double     *multiplier) const
   {
     const int     dim    = reference_body.dim;
     const Vector &centre = current_pose.rotation_centre;
-    Vector        total{};
+    Vector        arm{};
+    for (int d = 0; d < dim; ++d)
+      arm[d] = centres[3 * c + d] - centre[d];
+    const Vector moment =
+      cross(arm, {multiplier[0], multiplier[1], multiplier[2]});
+    Vector result;
+    for (int d = 0; d < 3; ++d)
+      result[d] = chi[c] * volumes[c] * moment[d];
+    return result;
+  }
+
+  Vector
+  FictitiousDomainBody::total_torque() const
+  {
+    Vector total{};
     for (std::size_t c = 0; c < chi.size(); ++c)
       {
         if (chi[c] == 0.0)
           continue;
-        Vector arm{};
-        for (int d = 0; d < dim; ++d)
-          arm[d] = centres[3 * c + d] - centre[d];
-        const Vector moment =
-          cross(arm, {lambda[3 * c], lambda[3 * c + 1], lambda[3 * c + 2]});
+        const Vector moment = torque_of(c, &lambda[3 * c]);
         for (int d = 0; d < 3; ++d)
-          total[d] += chi[c] * volumes[c] * moment[d];
+          total[d] += moment[d];
       }
     return total;
   }

@@ -121,6 +121,14 @@ namespace fsci::fluid
     velocity_at(const Vector &current) const;
   };
 
+  // The constraint force of a solve, and how well it held the constraint.
+  struct ConstraintReaction
+  {
+    Vector force{};               // sum_c chi_c lambda_c V_c, see total_force()
+    Vector torque{};              // see total_torque()
+    double largest_violation = 0; // max |u - u_s| over the covered cells
+  };
+
   class FictitiousDomainBody
   {
   public:
@@ -158,6 +166,14 @@ namespace fsci::fluid
     double
     update_multiplier(const double              *fluid_velocity,
                       const std::vector<double> &penalty);
+    // The force and torque that the multiplier holds after the Uzawa step
+    // with this velocity, and the residual before it, without taking the
+    // step: what update_multiplier followed by total_force() and
+    // total_torque() gives, to the last bit (the same operations in the same
+    // order).
+    ConstraintReaction
+    reaction_after_update(const double              *fluid_velocity,
+                          const std::vector<double> &penalty) const;
     // Overwrites the multiplier (3 components per cell), e.g. with the one a
     // restarted run reads from its start time; zero in uncovered cells.
     void
@@ -246,8 +262,18 @@ namespace fsci::fluid
     }
 
   private:
+    // chi, u_s and T_s for the body at `points` (its current pose).
     void
-    recompute_cell_data();
+    recompute_cell_data(const std::vector<double> &points);
+    // lambda_c + r_c (u_c - u_s,c) into `updated` (3 components) and
+    // |u_c - u_s,c| as the result: the Uzawa step of one covered cell.
+    double
+    updated_multiplier(std::size_t                c,
+                       const double              *fluid_velocity,
+                       const std::vector<double> &penalty,
+                       double                    *updated) const;
+    Vector
+    torque_of(std::size_t c, const double *multiplier) const;
     void
     recompute_temperature();
     RigidPose

@@ -20,7 +20,9 @@ Description
     fails is not written: the last good state, the old-time value of every
     written field that keeps one (U, p, phi, T, the multipliers), is written
     as the time directory of the previous step unless that step was written
-    already, and the solver prints the one line
+    already, with its uniform/time (time, index and deltaT of that step, so
+    that a restart from it continues with the right time step and time
+    index), and the solver prints the one line
 
         fictitiousDomainFoam: unstable at time <t>: <reason>
 
@@ -54,6 +56,8 @@ class stabilityMonitor
     // The time before the current step and whether it is on disk.
     scalar lastGoodTime_;
     label lastGoodTimeIndex_;
+    // The time step that reached it, for its uniform/time.
+    scalar lastGoodDeltaT_;
     bool lastGoodWritten_;
 
     static scalar optionalLimit
@@ -173,6 +177,7 @@ public:
         minTemperature_(-GREAT),
         lastGoodTime_(runTime.value()),
         lastGoodTimeIndex_(runTime.timeIndex()),
+        lastGoodDeltaT_(runTime.deltaTValue()),
         lastGoodWritten_(true)
     {
         const dictionary limits =
@@ -290,12 +295,19 @@ public:
             // Fields are written to the time directory of the current time:
             // go back one step.
             runTime.setTime(lastGoodTime_, lastGoodTimeIndex_);
+            runTime.setDeltaT(lastGoodDeltaT_, false);
             for (const volScalarField& field : scalars) field.write();
             for (const volVectorField& field : vectors) field.write();
             for (const surfaceScalarField& field : fluxes) field.write();
+            // What runTime.write() adds to the fields: the time's state.
+            runTime.writeTimeDict();
         }
         Info<< "fictitiousDomainFoam: unstable at time " << failedTime
             << ": " << reason.c_str() << endl;
+        // A non-zero UPstream::exit aborts MPI: no rank may leave before
+        // every rank has written its state and the master its line (every
+        // rank is here, the checks are reduced).
+        returnReduce(true, andOp<bool>());
         UPstream::exit(3);
     }
 
@@ -317,20 +329,22 @@ public:
         }
     }
 
-    // After the step: finite and within the stabilityLimits.
+    // After the step: finite and within the stabilityLimits; a good step's
+    // time step is the one of the next step's last good state.
     void stopIfUnstable
     (
         Time& runTime,
         const volVectorField& U,
         const volScalarField& p,
         const volScalarField* T
-    ) const
+    )
     {
         const string reason = check(U, p, T);
         if (!reason.empty())
         {
             fail(runTime, reason);
         }
+        lastGoodDeltaT_ = runTime.deltaTValue();
     }
 };
 

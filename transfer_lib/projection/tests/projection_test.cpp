@@ -1,3 +1,4 @@
+#include "transfer_lib/broadphase/broad_phase.hpp"
 #include "transfer_lib/geometry/clipping.hpp"
 #include "transfer_lib/mesh/tests/test_meshes.hpp"
 #include "transfer_lib/projection/l2_projection.hpp"
@@ -962,6 +963,45 @@ TEST(SparseMatrix, MultiplyAndTransposeMatchDenseProducts)
           EXPECT_DOUBLE_EQ(w[1 * components + c], 3 * Z(2));
           EXPECT_DOUBLE_EQ(w[2 * components + c], 2 * Z(0));
           EXPECT_DOUBLE_EQ(w[3 * components + c], 4 * Z(2));
+        }
+    }
+}
+
+TEST(BroadPhase, TheGridOfTheFluidCellsFindsTheCandidatesOfCgal)
+{
+  // The projection's broad phase against its fixed polyhedral side (a grid
+  // built once) must report exactly the pairs of CGAL's box_intersection_d:
+  // a rotated solid, and a solid whose faces lie on the fluid's (closed
+  // boxes that only touch are candidates), in 2D and 3D, both directions.
+  constexpr double box_enlargement = 1e-8; // as in l2_projection.cpp
+  for (const int dim : {2, 3})
+    {
+      const auto fluid =
+        to_polyhedral(tensor_grid(dim, {7, 5, dim == 3 ? 6 : 0}));
+      const Box rotated_box{{0.2, 0.25, 0.2}, {0.7, 0.8, 0.6}};
+      auto      rotated = simplex_grid(dim, {5, 4, 3}, rotated_box);
+      perturb_interior(rotated, 0.01, rotated_box);
+      rotate(rotated.points, dim, 0.4, 0.3);
+      translate(rotated.points, dim, {0.3, 0.3, 0.3});
+      auto aligned = simplex_grid(dim, {4, 4, 4});
+      for (const FiniteElementMesh *solid : {&rotated, &aligned})
+        {
+          const auto expected = static_cast<std::int64_t>(
+            overlapping_boxes(bounding_boxes(fluid, box_enlargement, 1),
+                              bounding_boxes(*solid, box_enlargement, 1),
+                              1)
+              .size());
+          EXPECT_GT(expected, 0);
+          EXPECT_EQ(L2Projection::nodal_to_cellwise(*solid, fluid)
+                      .statistics()
+                      .candidates,
+                    expected)
+            << dim << "D";
+          EXPECT_EQ(L2Projection::cellwise_to_nodal(fluid, *solid)
+                      .statistics()
+                      .candidates,
+                    expected)
+            << dim << "D";
         }
     }
 }

@@ -187,3 +187,40 @@ TEST(Temperature, NodalFieldProjectsToItsCellMeans)
   EXPECT_THROW(body.set_nodal_temperature({1.0, 2.0}),
                fsci::transfer::InputError);
 }
+
+TEST(Reaction, WithoutTheUzawaStepEqualsTheStepTakenToTheLastBit)
+{
+  // The force row of a run's last step comes from reaction_after_update
+  // (no next step takes the Uzawa step): it must be what the step and
+  // total_force / total_torque give, bit for bit. A rotating square partly
+  // covering cells (0.23 .. 0.77 on cells of 0.1), a velocity field with a
+  // different value in every cell, two steps so that lambda is non-zero.
+  FictitiousDomainBody body = body_on_grid(
+    square_body(0.23, 0.77),
+    RigidMotion::constant({0.1, 0.0, 0.0}, {0.5, 0.5, 0.0}, {0.0, 0.0, 2.0}),
+    10,
+    0.1);
+  body.move_to(0.01);
+  std::vector<double> velocity(300);
+  for (std::size_t k = 0; k < velocity.size(); ++k)
+    velocity[k] = std::sin(0.37 * k) * (k % 3 == 2 ? 0.0 : 1.0);
+  const std::vector<double> penalty = body.penalty(1.0, 0.01, 1e-3);
+  body.update_multiplier(velocity.data(), penalty);
+  for (double &u : velocity)
+    u *= 0.5;
+
+  const fsci::fluid::ConstraintReaction reaction =
+    body.reaction_after_update(velocity.data(), penalty);
+  const double violation = body.update_multiplier(velocity.data(), penalty);
+  const Vector force     = body.total_force();
+  const Vector torque    = body.total_torque();
+  EXPECT_EQ(reaction.largest_violation, violation);
+  EXPECT_GT(violation, 0.0);
+  for (int d = 0; d < 3; ++d)
+    {
+      EXPECT_EQ(reaction.force[d], force[d]) << d;
+      EXPECT_EQ(reaction.torque[d], torque[d]) << d;
+    }
+  EXPECT_NE(force[0], 0.0);
+  EXPECT_NE(torque[2], 0.0);
+}
