@@ -89,9 +89,9 @@ namespace fsci::fluid
     // shared out over the panels by their width: a tolerance relative to a
     // panel's own size would never be met next to a zero of f (a cosine
     // crossing zero), where round-off is all that is left of the difference.
-    constexpr double relative_tolerance = 1e-13;
-    constexpr int    deepest            = 30;
-    constexpr int    first_panels       = 8;
+    constexpr double                relative_tolerance = 1e-13;
+    constexpr int                   deepest            = 30;
+    constexpr int                   first_panels       = 8;
     std::array<Panel, first_panels> first;
     double                          interval_scale = 0.0;
     for (int i = 0; i < first_panels; ++i)
@@ -350,10 +350,13 @@ namespace fsci::fluid
     const int dim = reference_body.dim;
     solid_cell_velocity.assign(3 * chi.size(), 0.0);
     recompute_temperature();
-    if (motion.is_fixed())
+    if (motion.is_fixed() && coupled_nodal_velocity.empty())
       return;
     const std::vector<double> velocity_per_cell =
-      projection->apply(nodal_velocities(points, current_pose), dim);
+      projection->apply(coupled_nodal_velocity.empty() ?
+                          nodal_velocities(points, current_pose) :
+                          coupled_nodal_velocity,
+                        dim);
     for (std::size_t c = 0; c < chi.size(); ++c)
       for (int d = 0; d < dim; ++d)
         solid_cell_velocity[3 * c + d] = velocity_per_cell[dim * c + d];
@@ -416,6 +419,27 @@ namespace fsci::fluid
     const std::vector<double> points = moved_points(current_pose);
     projection->update_points(points);
     recompute_cell_data(points);
+  }
+
+  void
+  FictitiousDomainBody::set_nodal_state(const std::vector<double> &positions,
+                                        std::vector<double>        velocities)
+  {
+    if (!motion.is_fixed())
+      throw transfer::InputError(
+        reference_body.name +
+        ": a body with a prescribed motion takes no nodal state from the "
+        "coupler");
+    const std::size_t expected = reference_body.points.size();
+    if (positions.size() != expected || velocities.size() != expected)
+      throw transfer::InputError(
+        reference_body.name + ": nodal state of " +
+        std::to_string(positions.size()) + " positions and " +
+        std::to_string(velocities.size()) + " velocities for " +
+        std::to_string(expected) + " nodal coordinates");
+    coupled_nodal_velocity = std::move(velocities);
+    projection->update_points(positions);
+    recompute_cell_data(positions);
   }
 
   std::vector<double>

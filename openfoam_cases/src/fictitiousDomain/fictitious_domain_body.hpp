@@ -160,6 +160,16 @@ namespace fsci::fluid
     void
     move_to(double time);
 
+    // The coupler's entry for a deformable solid: the body mesh's nodes are
+    // at `positions` and move with `velocities` (dim values per node, in the
+    // node order of the body mesh); chi, u_s and T_s are recomputed for
+    // them. Only for a body without prescribed motion (move_to() then
+    // leaves it where the coupler put it). Throws transfer::InputError when
+    // the body has a prescribed motion or a vector has the wrong size.
+    void
+    set_nodal_state(const std::vector<double> &positions,
+                    std::vector<double>        velocities);
+
     // lambda <- lambda + r (u - u_s) in every covered cell; `fluid_velocity`
     // holds 3 components per cell. Returns the largest |u - u_s| over the
     // covered cells before the update (the constraint residual).
@@ -262,7 +272,8 @@ namespace fsci::fluid
     }
 
   private:
-    // chi, u_s and T_s for the body at `points` (its current pose).
+    // chi, u_s and T_s for the body at `points` (its current pose, or the
+    // coupler's nodal state).
     void
     recompute_cell_data(const std::vector<double> &points);
     // lambda_c + r_c (u_c - u_s,c) into `updated` (3 components) and
@@ -301,5 +312,7 @@ namespace fsci::fluid
     double              uniform_temperature = 0;
     std::vector<double> nodal_temperature;
     std::vector<double> solid_cell_temperature;
+    // The coupler's nodal velocities (empty for a prescribed body).
+    std::vector<double> coupled_nodal_velocity;
   };
 } // namespace fsci::fluid

@@ -224,3 +224,46 @@ TEST(Reaction, WithoutTheUzawaStepEqualsTheStepTakenToTheLastBit)
   EXPECT_NE(force[0], 0.0);
   EXPECT_NE(torque[2], 0.0);
 }
+
+TEST(CoupledState, NodalPositionsAndVelocitiesGiveChiAndTheirCellMeans)
+{
+  // The coupler's entry: the square [0.2, 0.6]^2 put by its nodal positions
+  // at [0.25, 0.65]^2 (half a cell up and right) on cells of 0.1, moving
+  // with the nodal velocity (x, -0.2): chi is the covered share of each
+  // cell, u_s the mean of the linear field over the covered part.
+  FictitiousDomainBody body =
+    body_on_grid(square_body(0.2, 0.6), RigidMotion{}, 10, 0.1);
+  const std::vector<double> positions{
+    0.25, 0.25, 0.65, 0.25, 0.65, 0.65, 0.25, 0.65};
+  std::vector<double> velocities;
+  for (std::size_t node = 0; node < 4; ++node)
+    for (const double v : {positions[2 * node], -0.2})
+      velocities.push_back(v);
+  body.set_nodal_state(positions, velocities);
+
+  const auto cell = [](const int i, const int j) { return 10 * j + i; };
+  const std::vector<double> &chi = body.covered_fraction();
+  const std::vector<double> &u_s = body.solid_velocity();
+  EXPECT_NEAR(chi[cell(3, 3)], 1.0, 1e-13);
+  EXPECT_NEAR(chi[cell(2, 2)], 0.25, 1e-13);
+  EXPECT_NEAR(chi[cell(6, 6)], 0.25, 1e-13);
+  EXPECT_NEAR(chi[cell(2, 4)], 0.5, 1e-13);
+  EXPECT_EQ(chi[cell(1, 1)], 0.0);
+  EXPECT_NEAR(body.overlap_measure(), 0.16, 1e-13);
+  // Fully covered: the cell centre; the cell [0.2, 0.3] x [0.4, 0.5] is
+  // covered on [0.25, 0.3], whose mean x is 0.275.
+  EXPECT_NEAR(u_s[3 * cell(3, 3) + 0], 0.35, 1e-12);
+  EXPECT_NEAR(u_s[3 * cell(2, 4) + 0], 0.275, 1e-12);
+  EXPECT_NEAR(u_s[3 * cell(2, 4) + 1], -0.2, 1e-12);
+  EXPECT_EQ(u_s[3 * cell(1, 1) + 0], 0.0);
+
+  EXPECT_THROW(body.set_nodal_state(positions, {0.0, 0.0}),
+               fsci::transfer::InputError);
+  FictitiousDomainBody moving =
+    body_on_grid(square_body(0.2, 0.6),
+                 RigidMotion::constant({0.1, 0.0, 0.0}, {}, {}),
+                 10,
+                 0.1);
+  EXPECT_THROW(moving.set_nodal_state(positions, velocities),
+               fsci::transfer::InputError);
+}
