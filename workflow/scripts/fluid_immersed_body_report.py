@@ -170,10 +170,7 @@ def main(snakemake) -> None:
         page, rows, study_metrics, cases = build(snakemake.input.metrics, snakemake.input.vtk,
                                                  snakemake.wildcards.study, snakemake.params.study)
         write_histories(cases, snakemake.input.metrics)
-        Path(snakemake.output.html).write_text(page)
-        fluid_report.write_summary(rows, COLUMNS, snakemake.output.csv)
-        fluid_report.write_study_metrics(study_metrics, snakemake.output.metrics)
-        print(study_metrics["verdict"]["summary"], file=log)
+        fluid_report.write_outputs(snakemake, page, rows, COLUMNS, study_metrics, log)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,6 @@
 study-level metrics.json (errors, observed orders, wall times, verdict)."""
 
 import html
-from pathlib import Path
 
 import matplotlib
 
@@ -172,10 +171,7 @@ def main(snakemake) -> None:
     with open(snakemake.log[0], "w") as log:
         page, rows, study_metrics = build(snakemake.input.metrics, snakemake.input.vtk,
                                           snakemake.wildcards.study, snakemake.params.study)
-        Path(snakemake.output.html).write_text(page)
-        fluid_report.write_summary(rows, COLUMNS, snakemake.output.csv)
-        fluid_report.write_study_metrics(study_metrics, snakemake.output.metrics)
-        print(study_metrics["verdict"]["summary"], file=log)
+        fluid_report.write_outputs(snakemake, page, rows, COLUMNS, study_metrics, log)
 
 
 if __name__ == "__main__":

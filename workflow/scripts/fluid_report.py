@@ -50,6 +50,12 @@ def page(title: str, description: str, verdict: dict, sections: list[str]) -> st
     return "\n".join(parts)
 
 
+def page_with_cases(title: str, description: str, verdict: dict, sections: list[str], rows: list[dict],
+                    columns: list[str]) -> str:
+    """The page with the table of every case after the study's sections."""
+    return page(title, description, verdict, sections + ["<h2>Cases</h2>", table(rows, columns)])
+
+
 def write_summary(rows: list[dict], columns: list[str], path) -> None:
     with open(path, "w", newline="") as stream:
         writer = csv.DictWriter(stream, fieldnames=columns, extrasaction="ignore")
@@ -59,6 +65,24 @@ def write_summary(rows: list[dict], columns: list[str], path) -> None:
 
 def write_study_metrics(metrics: dict, path) -> None:
     fluid_case.write_metrics(metrics, path)
+
+
+def write_outputs(snakemake, report_html: str, rows: list[dict], columns: list[str], metrics: dict, log) -> None:
+    """A report rule's report.html, summary.csv and study-level metrics.json; the verdict's
+    summary to its log."""
+    Path(snakemake.output.html).write_text(report_html)
+    write_summary(rows, columns, snakemake.output.csv)
+    write_study_metrics(metrics, snakemake.output.metrics)
+    print(metrics["verdict"]["summary"], file=log)
+
+
+def run_report(snakemake, build, columns: list[str]) -> None:
+    """The body of a report script whose build(metrics paths, study name, study) gives the page,
+    the summary rows and the study-level metrics."""
+    with open(snakemake.log[0], "w") as log:
+        report_html, rows, metrics = build(snakemake.input.metrics, snakemake.wildcards.study,
+                                           snakemake.params.study)
+        write_outputs(snakemake, report_html, rows, columns, metrics, log)
 
 
 def vtk_listing(paths: list[str | Path]) -> list[dict]:

@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import fluid_report  # noqa: E402
-from convergence import fitted_order, pairwise_orders  # noqa: E402
+import fluid_validation_report as validation  # noqa: E402
 from fracture_flow import parse_case  # noqa: E402
 
 COLUMNS = ["case", "walls", "aperture", "h", "cells", "steps", "solver_seconds", "flow_rate",
@@ -44,25 +44,16 @@ def smooth_summary(rows: list[dict], study: dict) -> list[dict]:
     references, fit_points = study["references"], study["report"]["fit_points"]
     summaries = []
     for aperture in study["sweep"]["smooth"]["apertures"]:
-        mine = sorted((r for r in rows if r["walls"] == "smooth" and r["aperture"] == aperture),
-                      key=lambda r: -r["h"])
-        stable = [r for r in mine if r["stable"]]
-        h, errors = [r["h"] for r in stable], [r["relative_error"] for r in stable]
-        order = fitted_order(h, errors, fit_points)
-        finest = stable[-1]["relative_error"] if stable and stable[-1] is mine[-1] else None
-        failures = []
-        if len(stable) < len(mine):
-            failures.append(f"{len(mine) - len(stable)} failed case(s)")
-        if order is None or order < references["expected_order"] - references["order_tolerance"]:
-            failures.append(f"observed order {order} below {references['expected_order']} - "
-                            f"{references['order_tolerance']}")
-        if finest is None or finest > references["max_relative_error"]:
-            failures.append(f"finest error {finest} above {references['max_relative_error']}")
+        mine = [r for r in rows if r["walls"] == "smooth" and r["aperture"] == aperture]
+        orders, order_failures = validation.order_check(
+            mine, "relative_error", fit_points, references["expected_order"], references["order_tolerance"],
+            references["max_relative_error"])
+        failures = validation.failed_cases_check(mine) + order_failures
         summaries.append({
-            "aperture": aperture, "h": h, "relative_errors": errors, "observed_order": order,
-            "pairwise_orders": pairwise_orders(h, errors), "finest_relative_error": finest,
-            "expected_order": references["expected_order"],
-            "solver_seconds": [r["solver_seconds"] for r in mine],
+            "aperture": aperture, "h": orders["h"], "relative_errors": orders["errors"],
+            "observed_order": orders["observed_order"], "pairwise_orders": orders["pairwise_orders"],
+            "finest_relative_error": orders["finest"], "expected_order": references["expected_order"],
+            "solver_seconds": [r["solver_seconds"] for r in sorted(mine, key=lambda r: -r["h"])],
             "passed": not failures, "failures": failures,
         })
     return summaries
@@ -99,14 +90,8 @@ def plot_smooth(rows: list[dict], summaries: list[dict]) -> str:
                        color=colour, label=label)
         by_time.loglog([r["solver_seconds"] for r in stable], [r["relative_error"] for r in stable],
                        "o-", color=colour, label=f"w = {summary['aperture'] * 1e3:g} mm")
-    by_size.set_xlabel("cell size h [m]")
-    by_time.set_xlabel("solver wall time [s]")
-    for axis in (by_size, by_time):
-        axis.set_ylabel("|Q - Q_cubic| / Q_cubic")
-        axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=8)
-    by_size.set_title("smooth walls: error against h")
-    by_time.set_title("smooth walls: error against run time")
+    validation.label_error_axes(by_size, by_time, "|Q - Q_cubic| / Q_cubic", "smooth walls: error against h",
+                                "smooth walls: error against run time")
     return fluid_report._png(figure)
 
 
@@ -166,19 +151,11 @@ def build(metrics_paths, study_name: str, study: dict) -> tuple[str, list[dict],
     rows = [summary_row(case, study) for case in cases]
     smooth = smooth_summary(rows, study)
     rough = rough_summary(rows, study)
-    failed = [row["case"] for row in rows if not row["stable"]]
     passed = all(s["passed"] for s in smooth) and rough["passed"]
     failures = [f"smooth w = {s['aperture']:g}: {', '.join(s['failures'])}" for s in smooth if s["failures"]]
     failures += [f"rough: {', '.join(rough['failures'])}"] if rough["failures"] else []
-    verdict = {"passed": passed, "cases": len(rows), "failed_cases": failed,
-               "summary": "all checks passed" if passed else "; ".join(failures)}
-    study_metrics = {
-        "study": study_name, "kind": study["kind"], "cases": len(rows),
-        "stable_cases": len(rows) - len(failed), "stable": not failed,
-        "reason": "all cases completed" if not failed else f"{len(failed)} case(s) failed: {', '.join(failed)}",
-        "smooth": smooth, "rough": rough, "verdict": verdict, "references": study["references"],
-        "total_solver_seconds": sum(row["solver_seconds"] or 0 for row in rows),
-    }
+    study_metrics = validation.study_metrics(study_name, study, rows, {"passed": passed, "failures": failures},
+                                             {"smooth": smooth, "rough": rough})
     order_rows = [{"aperture": s["aperture"], "observed order": s["observed_order"],
                    "expected": s["expected_order"], "finest error": s["finest_relative_error"],
                    "passed": s["passed"]} for s in smooth]
@@ -199,20 +176,10 @@ def build(metrics_paths, study_name: str, study: dict) -> tuple[str, list[dict],
     if channeling:
         sections.append(fluid_report.image(channeling, "Channeling maps: the flow concentrates in the "
                                            "wide parts of the gap as the fracture closes."))
-    sections += ["<h2>Cases</h2>", fluid_report.table(rows, COLUMNS)]
-    page = fluid_report.page(study_name, study["description"], verdict, sections)
+    page = fluid_report.page_with_cases(study_name, study["description"], study_metrics["verdict"], sections,
+                                        rows, COLUMNS)
     return page, rows, study_metrics
 
 
-def main(snakemake) -> None:
-    with open(snakemake.log[0], "w") as log:
-        page, rows, study_metrics = build(snakemake.input.metrics, snakemake.wildcards.study,
-                                          snakemake.params.study)
-        Path(snakemake.output.html).write_text(page)
-        fluid_report.write_summary(rows, COLUMNS, snakemake.output.csv)
-        fluid_report.write_study_metrics(study_metrics, snakemake.output.metrics)
-        print(study_metrics["verdict"]["summary"], file=log)
-
-
 if __name__ == "__main__":
-    main(snakemake)  # noqa: F821 (injected by Snakemake's script: directive)
+    fluid_report.run_report(snakemake, build, COLUMNS)  # noqa: F821 (injected by Snakemake's script: directive)

@@ -61,9 +61,3 @@ def outlet_effectiveness(peclet_number: float, length: float, spacing: float, nu
     1 - exp(-2 Nu L / (Pe H)). A convective (large-Pe) estimate; the entrance
     region transfers more, axial conduction at small Pe too."""
     return float(1.0 - np.exp(-2.0 * nusselt * length / (peclet_number * spacing)))
-
-
-def bulk_temperature(velocity_x: np.ndarray, temperature: np.ndarray, areas: np.ndarray) -> float:
-    """Mixing-cup temperature of a cross-section: sum(u T A) / sum(u A)."""
-    flux = velocity_x * areas
-    return float(np.sum(flux * temperature) / np.sum(flux))

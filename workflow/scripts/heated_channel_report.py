@@ -100,9 +100,9 @@ def build(metrics_paths, study_name: str, study: dict):
     nusselt_rows = [row for row in rows if row["series"] == "nusselt"]
     orders = validation.convergence(nusselt_rows, ERRORS, study)
     transition = peclet_summary(rows, study)
-    combined = {"errors": orders["errors"], "passed": orders["passed"] and transition["passed"],
-                "failures": orders["failures"] + transition["failures"]}
-    metrics = validation.study_metrics(study_name, study, rows, combined,
+    checks = {"passed": orders["passed"] and transition["passed"],
+              "failures": orders["failures"] + transition["failures"]}
+    metrics = validation.study_metrics(study_name, study, rows, checks, {"convergence": orders["errors"]},
                                        {"peclet_sweep": transition,
                                         "developed_nusselt_reference": analytic.NUSSELT_DEVELOPED})
     sections = [
@@ -119,17 +119,10 @@ def build(metrics_paths, study_name: str, study: dict):
         "flow carries the heat downstream (lambda H = 2 Nu / Pe) and the outlet stays cooler.</p>",
         fluid_report.image(plot_transition(rows, cases, study), "Decay rate, decay Nusselt number, outlet "
                            "effectiveness and bulk-temperature profiles against the Peclet number."),
-        "<h2>Cases</h2>", fluid_report.table(rows, COLUMNS),
     ]
-    return fluid_report.page(study_name, study["description"], metrics["verdict"], sections), rows, metrics
-
-
-def main(snakemake) -> None:
-    with open(snakemake.log[0], "w") as log:
-        page, rows, metrics = build(snakemake.input.metrics, snakemake.wildcards.study, snakemake.params.study)
-        validation.write_outputs(snakemake, page, rows, COLUMNS, metrics)
-        print(metrics["verdict"]["summary"], file=log)
+    page = fluid_report.page_with_cases(study_name, study["description"], metrics["verdict"], sections, rows, COLUMNS)
+    return page, rows, metrics
 
 
 if __name__ == "__main__":
-    main(snakemake)  # noqa: F821 (injected by Snakemake's script: directive)
+    fluid_report.run_report(snakemake, build, COLUMNS)  # noqa: F821 (injected by Snakemake's script: directive)

@@ -16,7 +16,7 @@ from matplotlib.ticker import NullFormatter  # noqa: E402
 
 import solid_studies  # noqa: E402
 from convergence import fitted_order, pairwise_orders  # noqa: E402
-from transfer_report import _cell, _number, _order_text, _png, read_metrics  # noqa: E402
+from transfer_report import _cell, _number, _order_text, _png, html_head, read_metrics  # noqa: E402
 
 
 def series_orders(cases: list[dict], study: dict) -> list[dict]:
@@ -134,15 +134,7 @@ def render_html(study_name: str, study: dict, cases: list[dict], orders: list[di
                 checks: list[dict], verdict: dict, png: str) -> str:
     failed = [c for c in cases if not c["stable"]]
     parts = [
-        "<!DOCTYPE html><html><head><meta charset='utf-8'>",
-        f"<title>{html.escape(study_name)}</title><style>",
-        "body{font-family:sans-serif;margin:2em;max-width:1300px}",
-        "table{border-collapse:collapse;font-size:12px;margin:1em 0}",
-        "td,th{border:1px solid #bbb;padding:3px 6px;text-align:right}",
-        "th{background:#eee}td.text{text-align:left}",
-        "tr.unstable td{background:#fdd}.bad{color:#b00;font-weight:bold}.good{color:#070}",
-        ".banner{padding:0.6em;border:2px solid #b00;background:#fee;color:#b00;font-weight:bold}",
-        "</style></head><body>",
+        *html_head(study_name),
         f"<h1>Study {html.escape(study_name)} ({html.escape(study['kind'])})</h1>",
         f"<p>{html.escape(study['description'])}</p>",
         f"<p>Verdict: <span class='{'good' if verdict['passed'] else 'bad'}'>"

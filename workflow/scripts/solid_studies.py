@@ -107,6 +107,21 @@ def box_boundaries(dim: int) -> list[str]:
     return [f"{axis}_{side}" for axis in AXES[:dim] for side in ("min", "max")]
 
 
+# --- kinds checked against tolerances only -----------------------------------------------
+
+
+class NoOrderFit:
+    """A kind whose errors are held to references.tolerances only, with no order fit."""
+
+    @staticmethod
+    def expected_orders(study: dict, series: str) -> dict:
+        return {}
+
+    @staticmethod
+    def tolerances(study: dict) -> dict:
+        return dict(study["references"]["tolerances"])
+
+
 # --- manufactured_elasticity --------------------------------------------------------------
 
 
@@ -185,7 +200,7 @@ def uniform_thermal_state(dim: int, held_axes: list[str], youngs_modulus: float,
     return strains, stresses
 
 
-class ThermalExpansion:
+class ThermalExpansion(NoOrderFit):
     """Free and constrained bars (3D) and plates (2D) under a uniform ΔT: every axis is
     either free (a roller on its min face) or held (rollers on both faces). The exact
     displacement is linear, so every mesh should reproduce it to solver tolerance."""
@@ -266,14 +281,6 @@ class ThermalExpansion:
             "corner_displacement_relative_error": displacement_error,
             "displacement_L2_error": l2,
         }
-
-    @staticmethod
-    def expected_orders(study: dict, series: str) -> dict:
-        return {}
-
-    @staticmethod
-    def tolerances(study: dict) -> dict:
-        return dict(study["references"]["tolerances"])
 
 
 # --- heat_conduction ----------------------------------------------------------------------
@@ -447,7 +454,7 @@ def zero_crossing_period(times: list[float], deflections: list[float]) -> float 
     return 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
 
 
-class Cantilever:
+class Cantilever(NoOrderFit):
     """A slender plane-strain beam (ν = 0: the Euler–Bernoulli beam of modulus E) clamped at
     x = 0 with a shear traction on x = L. (a) Static: tip deflection against P L³/(3EI) on
     refined meshes. (b) Free vibration released from that deflection at t = 0 (Newmark):
@@ -556,19 +563,11 @@ class Cantilever:
         return {"period_relative_error": None if period is None else
                 abs(period / case.reference["period"] - 1)}
 
-    @staticmethod
-    def expected_orders(study: dict, series: str) -> dict:
-        return {}
-
-    @staticmethod
-    def tolerances(study: dict) -> dict:
-        return dict(study["references"]["tolerances"])
-
 
 # --- cook_membrane ------------------------------------------------------------------------
 
 
-class CookMembrane:
+class CookMembrane(NoOrderFit):
     """Cook's membrane: the trapezoid clamped on its left edge, a dead shear traction on its
     right edge, nearly incompressible; the vertical displacement of the top right corner on
     refined N × N meshes against the published converged value, for each formulation of the
@@ -620,10 +619,6 @@ class CookMembrane:
             return {"tip_relative_error": None}
         return {"tip_relative_error":
                 abs(corner["displacement_y"] / case.reference["tip_displacement"] - 1)}
-
-    @staticmethod
-    def expected_orders(study: dict, series: str) -> dict:
-        return {}
 
     @staticmethod
     def tolerances(study: dict) -> dict:

@@ -5,9 +5,7 @@ far away. The periodic (after the start-up) solution is
     u(y, t) = U exp(-eta) cos(omega t - eta),   eta = (y - y_p) / delta,
     delta = sqrt(2 nu / omega),
 
-a shear wave damped by e per delta; the wall shear stress
-mu du/dy(y_p) = -mu U / delta (cos(omega t) - sin(omega t)) leads the plate
-velocity by 3 pi / 4.
+a shear wave damped by e per delta.
 """
 
 import numpy as np
@@ -23,10 +21,3 @@ def velocity(y, t, amplitude: float, viscosity: float, angular_frequency: float,
     delta = penetration_depth(viscosity, angular_frequency)
     eta = (np.asarray(y, dtype=float) - plate_position) / delta
     return amplitude * np.exp(-eta) * np.cos(angular_frequency * np.asarray(t, dtype=float) - eta)
-
-
-def wall_shear_stress(t, amplitude: float, dynamic_viscosity: float, kinematic_viscosity: float,
-                      angular_frequency: float):
-    delta = penetration_depth(kinematic_viscosity, angular_frequency)
-    phase = angular_frequency * np.asarray(t, dtype=float)
-    return -dynamic_viscosity * amplitude / delta * (np.cos(phase) - np.sin(phase))

@@ -49,7 +49,7 @@ def build(metrics_paths, study_name: str, study: dict):
     cases = fluid_report.read_metrics(metrics_paths)
     rows = [validation.case_row(case, COLUMNS, stokes_layer.cell_size(study, case["case"])) for case in cases]
     orders = validation.convergence(rows, ERRORS, study)
-    metrics = validation.study_metrics(study_name, study, rows, orders,
+    metrics = validation.study_metrics(study_name, study, rows, orders, {"convergence": orders["errors"]},
                                        {"penetration_depth": stokes_layer.depth(study)})
     sections = [
         "<h2>Observed orders</h2>", validation.order_table(orders),
@@ -60,17 +60,10 @@ def build(metrics_paths, study_name: str, study: dict):
         fluid_report.image(validation.plot_convergence(rows, ERRORS, orders, LABELS),
                            "Relative velocity errors against h and against run time."),
         fluid_report.image(plot_profiles(cases, study), "Velocity profiles over the last period."),
-        "<h2>Cases</h2>", fluid_report.table(rows, COLUMNS),
     ]
-    return fluid_report.page(study_name, study["description"], metrics["verdict"], sections), rows, metrics
-
-
-def main(snakemake) -> None:
-    with open(snakemake.log[0], "w") as log:
-        page, rows, metrics = build(snakemake.input.metrics, snakemake.wildcards.study, snakemake.params.study)
-        validation.write_outputs(snakemake, page, rows, COLUMNS, metrics)
-        print(metrics["verdict"]["summary"], file=log)
+    page = fluid_report.page_with_cases(study_name, study["description"], metrics["verdict"], sections, rows, COLUMNS)
+    return page, rows, metrics
 
 
 if __name__ == "__main__":
-    main(snakemake)  # noqa: F821 (injected by Snakemake's script: directive)
+    fluid_report.run_report(snakemake, build, COLUMNS)  # noqa: F821 (injected by Snakemake's script: directive)

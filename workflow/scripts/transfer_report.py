@@ -218,11 +218,11 @@ def _cell(value) -> str:
     return html.escape(str(value))
 
 
-def render_html(study_name: str, study: dict, rows: list[dict], series: list[dict], plots: dict) -> str:
-    failed = [row for row in rows if not row["stable"]]
-    parts = [
+def html_head(title: str) -> list[str]:
+    """The start of a study report page up to its body, with the style of its tables."""
+    return [
         "<!DOCTYPE html><html><head><meta charset='utf-8'>",
-        f"<title>{html.escape(study_name)}</title><style>",
+        f"<title>{html.escape(title)}</title><style>",
         "body{font-family:sans-serif;margin:2em;max-width:1300px}",
         "table{border-collapse:collapse;font-size:12px;margin:1em 0}",
         "td,th{border:1px solid #bbb;padding:3px 6px;text-align:right}",
@@ -230,6 +230,13 @@ def render_html(study_name: str, study: dict, rows: list[dict], series: list[dic
         "tr.unstable td{background:#fdd}.bad{color:#b00;font-weight:bold}.good{color:#070}",
         ".banner{padding:0.6em;border:2px solid #b00;background:#fee;color:#b00;font-weight:bold}",
         "</style></head><body>",
+    ]
+
+
+def render_html(study_name: str, study: dict, rows: list[dict], series: list[dict], plots: dict) -> str:
+    failed = [row for row in rows if not row["stable"]]
+    parts = [
+        *html_head(study_name),
         f"<h1>Study {html.escape(study_name)}</h1>",
         f"<p>{html.escape(study['description'])}</p>",
         f"<p>{len(rows)} cases: dims {study['sweep']['dims']}, {len(study['sweep']['resolutions'])} "

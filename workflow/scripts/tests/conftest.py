@@ -2,6 +2,8 @@
 workflow/scripts/, and the shipped study file is the reference input."""
 
 import copy
+import json
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -18,6 +20,8 @@ SCHEMA_DIR = REPOSITORY / "workflow" / "schemas"
 STUDY_SCHEMA = SCHEMA_DIR / "studies" / "transfer_convergence.schema.yaml"
 CONFIG_SCHEMA = SCHEMA_DIR / "config.schema.yaml"
 STUDIES_DIR = REPOSITORY / "config" / "studies"
+# The project's OpenFOAM library and solvers: $FSCI_BUILD_DIR/openfoam (default build/).
+BUILD_DIR = (REPOSITORY / os.environ.get("FSCI_BUILD_DIR", "build")).resolve()
 
 
 @pytest.fixture(scope="session")
@@ -34,6 +38,41 @@ def shipped_study() -> dict:
 def study(shipped_study) -> dict:
     """A copy of the shipped study that a test may change."""
     return copy.deepcopy(shipped_study)
+
+
+@pytest.fixture(scope="session")
+def load_shipped_study():
+    """Loads and validates config/studies/<name>.yaml."""
+    return lambda name: studies.load_study(name, STUDIES_DIR, SCHEMA_DIR)
+
+
+@pytest.fixture(scope="session")
+def build_dir() -> Path:
+    return BUILD_DIR
+
+
+@pytest.fixture(scope="session")
+def openfoam_tools() -> dict:
+    """The config's tools section for Debian's OpenFOAM and the project's library."""
+    return {
+        "openfoam_bin_dir": "/usr/bin",
+        "openfoam_project_dir": "/usr/share/openfoam",
+        "openfoam_user_lib_dir": str(BUILD_DIR / "openfoam" / "lib"),
+        "openfoam_user_bin_dir": str(BUILD_DIR / "openfoam" / "bin"),
+    }
+
+
+@pytest.fixture
+def write_case_metrics():
+    """Writes each case's metrics as <directory>/<case>.json; returns the paths."""
+    def write(directory: Path, cases: list[dict]) -> list[Path]:
+        paths = []
+        for case in cases:
+            path = directory / f"{case['case']}.json"
+            path.write_text(json.dumps(case))
+            paths.append(path)
+        return paths
+    return write
 
 
 @pytest.fixture(scope="session")

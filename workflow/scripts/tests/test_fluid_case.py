@@ -7,7 +7,6 @@ centres, the same solution on two ranks as on one, and a failing case that still
 import copy
 import json
 import math
-import os
 import re
 from pathlib import Path
 
@@ -18,14 +17,6 @@ import pytest
 import fluid_case
 from fluid_mesh import PLACEHOLDER
 
-REPOSITORY = Path(__file__).resolve().parents[3]
-BUILD_DIR = (REPOSITORY / os.environ.get("FSCI_BUILD_DIR", "build")).resolve()
-TOOLS = {
-    "openfoam_bin_dir": "/usr/bin",
-    "openfoam_project_dir": "/usr/share/openfoam",
-    "openfoam_user_lib_dir": str(BUILD_DIR / "openfoam" / "lib"),
-    "openfoam_user_bin_dir": str(BUILD_DIR / "openfoam" / "bin"),
-}
 
 # The immersed-slab channel of tests/fictitious_domain/test_poiseuille_immersed.py, shortened:
 # 1.5 high, 60 cells across, slabs below y = 0.25 and above y = 1.25, periodic in x, driven by
@@ -57,9 +48,9 @@ def entry(text: str, keyword: str) -> str:
     return match.group(1).strip()
 
 
-def test_every_dictionary_is_written_from_the_spec(tmp_path, spec):
+def test_every_dictionary_is_written_from_the_spec(tmp_path, spec, openfoam_tools):
     spec["time"]["write_interval"] = 20
-    case = fluid_case.write_case(spec, tmp_path / "case", TOOLS["openfoam_user_lib_dir"])
+    case = fluid_case.write_case(spec, tmp_path / "case", openfoam_tools["openfoam_user_lib_dir"])
     block_mesh = (case / "system" / "blockMeshDict").read_text()
     assert "hex (0 1 2 3 4 5 6 7) (4 60 1)" in block_mesh
     assert "(0.1 1.5 0.025)" in block_mesh
@@ -69,7 +60,8 @@ def test_every_dictionary_is_written_from_the_spec(tmp_path, spec):
     assert entry(control, "application") == "pimpleFoam"
     assert float(entry(control, "endTime")) == 0.2 and float(entry(control, "deltaT")) == 0.005
     assert entry(control, "writeInterval") == "20"
-    assert entry(control, "libs") == f'("{Path(TOOLS["openfoam_user_lib_dir"]).resolve()}/libfictitiousDomain.so")'
+    library_dir = Path(openfoam_tools["openfoam_user_lib_dir"]).resolve()
+    assert entry(control, "libs") == f'("{library_dir}/libfictitiousDomain.so")'
     fv_options = (case / "system" / "fvOptions").read_text()
     assert "type            vectorSemiImplicitSource;" in fv_options and "((8.0 0.0 0.0) 0)" in fv_options
     assert 'bodyMesh        "constant/walls.msh";' in fv_options
@@ -170,7 +162,7 @@ def test_the_verdict_names_why_a_run_is_unstable(status, log, stable, reason):
     assert fluid_case.solver_verdict(status, log, 5.0, 0.2) == (stable, reason)
 
 
-def test_a_parabolic_inlet_gets_its_face_values_from_the_face_centres(tmp_path):
+def test_a_parabolic_inlet_gets_its_face_values_from_the_face_centres(tmp_path, openfoam_tools):
     """A body-fitted channel with a parabolic inflow, an outlet and slip/no-slip walls, one
     step: the inlet's face values are 4 U y (H - y) / H^2 at the face centres."""
     spec = {
@@ -184,7 +176,7 @@ def test_a_parabolic_inlet_gets_its_face_values_from_the_face_centres(tmp_path):
         "time": {"end_time": 0.1, "delta_t": 0.1},
     }
     with (tmp_path / "log").open("w") as log:
-        metrics = fluid_case.run_case(spec, tmp_path / "case", TOOLS, 1, 60, log)
+        metrics = fluid_case.run_case(spec, tmp_path / "case", openfoam_tools, 1, 60, log)
     assert metrics["stable"], metrics["reason"]
     assert metrics["cells"] == 70 and metrics["steps"] == 1
     y = (np.arange(7) + 0.5) * 0.5 / 7
@@ -195,17 +187,17 @@ def test_a_parabolic_inlet_gets_its_face_values_from_the_face_centres(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def serial_run(tmp_path_factory):
+def serial_run(tmp_path_factory, openfoam_tools):
     directory = tmp_path_factory.mktemp("serial")
     with (directory / "log").open("w") as log:
-        metrics = fluid_case.run_case(CHANNEL, directory / "case", TOOLS, 1, 120, log)
+        metrics = fluid_case.run_case(CHANNEL, directory / "case", openfoam_tools, 1, 120, log)
     assert metrics["stable"], metrics["reason"]
     return metrics
 
 
-def test_two_ranks_give_the_serial_solution(tmp_path, serial_run):
+def test_two_ranks_give_the_serial_solution(tmp_path, serial_run, openfoam_tools):
     with (tmp_path / "log").open("w") as log:
-        parallel = fluid_case.run_case(CHANNEL, tmp_path / "case", TOOLS, 2, 120, log)
+        parallel = fluid_case.run_case(CHANNEL, tmp_path / "case", openfoam_tools, 2, 120, log)
     assert parallel["stable"], parallel["reason"]
     assert parallel["ranks"] == 2 and "decomposePar" in parallel["logs"]
     assert "nProcs : 2" in Path(parallel["logs"]["pimpleFoam"]).read_text()
@@ -229,12 +221,12 @@ def test_two_ranks_give_the_serial_solution(tmp_path, serial_run):
         serial_run["bodies"]["walls"]["final"]["force_x"], rel=AGREEMENT_TOLERANCE)
 
 
-def test_a_failing_run_reports_unstable_with_the_reason(tmp_path, spec):
+def test_a_failing_run_reports_unstable_with_the_reason(tmp_path, spec, openfoam_tools):
     """A body entirely outside the fluid: the library stops pimpleFoam with a fatal error;
     the driver returns the reason, the logs and the wall times instead of raising."""
     spec["bodies"][0]["shape"] = {"kind": "rectangles", "boxes": [[5.0, 5.0, 6.0, 6.0]], "mesh_size": 0.5}
     with (tmp_path / "log").open("w") as log:
-        metrics = fluid_case.run_case(spec, tmp_path / "case", TOOLS, 1, 60, log)
+        metrics = fluid_case.run_case(spec, tmp_path / "case", openfoam_tools, 1, 60, log)
     assert metrics["stable"] is False
     assert metrics["reason"].startswith("FOAM FATAL ERROR")
     assert "entirely outside the fluid domain" in metrics["reason"]
@@ -243,8 +235,8 @@ def test_a_failing_run_reports_unstable_with_the_reason(tmp_path, spec):
     assert "stable: False" in (tmp_path / "log").read_text()
 
 
-def test_a_missing_library_is_a_failed_case_not_a_crash(tmp_path, spec):
-    tools = dict(TOOLS, openfoam_user_lib_dir=str(tmp_path / "nowhere"))
+def test_a_missing_library_is_a_failed_case_not_a_crash(tmp_path, spec, openfoam_tools):
+    tools = dict(openfoam_tools, openfoam_user_lib_dir=str(tmp_path / "nowhere"))
     with (tmp_path / "log").open("w") as log:
         metrics = fluid_case.run_case(spec, tmp_path / "case", tools, 1, 60, log)
     assert metrics["stable"] is False
@@ -252,12 +244,12 @@ def test_a_missing_library_is_a_failed_case_not_a_crash(tmp_path, spec):
     assert metrics["steps"] == 0 and metrics["latest_time"] is None
 
 
-def test_a_run_beyond_the_stability_limits_stops_unstable_with_the_solvers_reason(tmp_path, spec):
+def test_a_run_beyond_the_stability_limits_stops_unstable_with_the_solvers_reason(tmp_path, spec, openfoam_tools):
     """fictitiousDomainFoam's contract: beyond stabilityLimits it writes the last good step,
     prints "fictitiousDomainFoam: unstable at time t: ..." and exits with 3."""
     spec.update(solver="fictitiousDomainFoam", stability_limits={"max_velocity": 0.05})
     with (tmp_path / "log").open("w") as log:
-        metrics = fluid_case.run_case(spec, tmp_path / "case", TOOLS, 1, 60, log)
+        metrics = fluid_case.run_case(spec, tmp_path / "case", openfoam_tools, 1, 60, log)
     assert metrics["stable"] is False
     assert metrics["reason"].startswith("fictitiousDomainFoam: unstable at time "), metrics["reason"]
     assert 0 < metrics["steps"] < 40
@@ -290,7 +282,7 @@ def write_gmsh_channel(path):
         gmsh.finalize()
 
 
-def test_a_gmsh_fluid_mesh_runs_with_the_patch_kinds_of_the_spec(tmp_path):
+def test_a_gmsh_fluid_mesh_runs_with_the_patch_kinds_of_the_spec(tmp_path, openfoam_tools):
     write_gmsh_channel(tmp_path / "channel.msh")
     spec = {
         "dim": 2, "mesh": {"generator": "gmsh", "file": str(tmp_path / "channel.msh")},
@@ -300,7 +292,7 @@ def test_a_gmsh_fluid_mesh_runs_with_the_patch_kinds_of_the_spec(tmp_path):
         "fluid": {"nu": 1e-3}, "time": {"end_time": 0.1, "delta_t": 0.02},
     }
     with (tmp_path / "log").open("w") as log:
-        metrics = fluid_case.run_case(spec, tmp_path / "case", TOOLS, 1, 60, log)
+        metrics = fluid_case.run_case(spec, tmp_path / "case", openfoam_tools, 1, 60, log)
     assert metrics["stable"], metrics["reason"]
     assert metrics["steps"] == 5 and metrics["cells"] > 100
     boundary = (tmp_path / "case" / "constant" / "polyMesh" / "boundary").read_text()
@@ -311,11 +303,11 @@ def test_a_gmsh_fluid_mesh_runs_with_the_patch_kinds_of_the_spec(tmp_path):
     # A spec that names a patch the mesh does not have fails the case, naming the patches.
     spec["boundaries"]["top"] = spec["boundaries"].pop("walls")
     with (tmp_path / "log").open("w") as log:
-        metrics = fluid_case.run_case(spec, tmp_path / "bad", TOOLS, 1, 60, log)
+        metrics = fluid_case.run_case(spec, tmp_path / "bad", openfoam_tools, 1, 60, log)
     assert metrics["stable"] is False and "names ones it has not: ['top'], leaves out: ['walls']" in metrics["reason"]
 
 
-def test_a_three_dimensional_box_with_an_immersed_cylinder_runs(tmp_path):
+def test_a_three_dimensional_box_with_an_immersed_cylinder_runs(tmp_path, openfoam_tools):
     """box_3d: six named patches, a parabolic duct inflow (the product of the two parabolas),
     and a circle body, which in 3D is a cylinder of tetrahedra spanning the box in z."""
     spec = {
@@ -331,7 +323,7 @@ def test_a_three_dimensional_box_with_an_immersed_cylinder_runs(tmp_path):
                                                   "mesh_size": 0.03}}],
     }
     with (tmp_path / "log").open("w") as log:
-        metrics = fluid_case.run_case(spec, tmp_path / "case", TOOLS, 1, 60, log)
+        metrics = fluid_case.run_case(spec, tmp_path / "case", openfoam_tools, 1, 60, log)
     assert metrics["stable"], metrics["reason"]
     assert metrics["cells"] == 16 * 8 * 4 and metrics["steps"] == 2
     assert "zmin { type patch;" in (tmp_path / "case" / "system" / "blockMeshDict").read_text()
@@ -344,7 +336,7 @@ def test_a_three_dimensional_box_with_an_immersed_cylinder_runs(tmp_path):
     assert final["force_x"] > 0 and math.isfinite(final["force_y"])
 
 
-def test_the_rule_script_records_a_driver_failure_in_metrics_json(tmp_path, spec):
+def test_the_rule_script_records_a_driver_failure_in_metrics_json(tmp_path, spec, openfoam_tools):
     """Whatever goes wrong inside the driver, the rule writes metrics.json with the reason:
     here the case directory cannot be made, since a file of that name is in the way."""
     import fluid_run_case
@@ -353,7 +345,7 @@ def test_the_rule_script_records_a_driver_failure_in_metrics_json(tmp_path, spec
     output.parent.mkdir()
     (output.parent / "case").write_text("not a directory")
     with (tmp_path / "log").open("w") as log:
-        fluid_run_case.run(spec, "study", {}, "r0", None, output, TOOLS, 1, 60, log)
+        fluid_run_case.run(spec, "study", {}, "r0", None, output, openfoam_tools, 1, 60, log)
     metrics = json.loads(output.read_text())
     assert metrics["stable"] is False
     assert metrics["reason"].startswith("driver failed: NotADirectoryError"), metrics["reason"]

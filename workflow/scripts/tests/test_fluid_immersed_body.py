@@ -3,11 +3,8 @@ and lift coefficients of a force history, the Richardson order of the report, th
 verdict, and one short real case on a coarse mesh through the driver (library from
 $FSCI_BUILD_DIR/openfoam/lib; missing = failure)."""
 
-import copy
 import json
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,22 +12,10 @@ import pytest
 import fluid_case
 import fluid_immersed_body
 import fluid_immersed_body_report
-import studies
-
-REPOSITORY = Path(__file__).resolve().parents[3]
-BUILD_DIR = (REPOSITORY / os.environ.get("FSCI_BUILD_DIR", "build")).resolve()
-TOOLS = {
-    "openfoam_bin_dir": "/usr/bin",
-    "openfoam_project_dir": "/usr/share/openfoam",
-    "openfoam_user_lib_dir": str(BUILD_DIR / "openfoam" / "lib"),
-    "openfoam_user_bin_dir": str(BUILD_DIR / "openfoam" / "bin"),
-}
-
 
 @pytest.fixture
-def study():
-    return copy.deepcopy(studies.load_study("immersed_body", REPOSITORY / "config" / "studies",
-                                            REPOSITORY / "workflow" / "schemas"))
+def study(load_shipped_study):
+    return load_shipped_study("immersed_body")
 
 
 def test_the_shipped_study_is_schaefer_turek_2d1(study):
@@ -123,14 +108,14 @@ def test_the_report_passes_a_converging_drag_and_fails_a_failed_case(tmp_path, s
     assert "1 of 3 cases are unstable or failed" in page
 
 
-def test_a_coarse_case_runs_and_reports_its_coefficients(tmp_path, study):
+def test_a_coarse_case_runs_and_reports_its_coefficients(tmp_path, study, openfoam_tools):
     """Schäfer–Turek on a 16-cell-high mesh for 1 s: a real force history, turned into
     coefficients of the right sign and size (c_D of a developing flow around the cylinder)."""
     study["sweep"]["cells_across_height"] = [16]
     study["numerics"].update(end_time=1.0, courant=0.5)
     spec = fluid_immersed_body.case_spec(study, "r0")
     with (tmp_path / "log").open("w") as log:
-        metrics = fluid_case.run_case(spec, tmp_path / "case", TOOLS, 1, 120, log)
+        metrics = fluid_case.run_case(spec, tmp_path / "case", openfoam_tools, 1, 120, log)
     assert metrics["stable"], metrics["reason"]
     metrics["case"] = "r0"
     result = fluid_immersed_body.case_metrics(metrics["spec"], tmp_path / "case", metrics, study)

@@ -5,12 +5,10 @@ with the walls half a cell inside the slabs, the body-fitted channel second orde
 same sweep without the library: the immersed cases fail, the sweep goes on and the report
 says so."""
 
-import copy
 import json
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,19 +16,15 @@ import yaml
 
 import fluid_case
 import fluid_poiseuille
-import studies
 
-REPOSITORY = Path(__file__).resolve().parents[3]
-BUILD_DIR = (REPOSITORY / os.environ.get("FSCI_BUILD_DIR", "build")).resolve()
 # Measured on 4, 8, 16 cells across the gap: 1.06-1.08 (immersed: the error 2h/H + (h/H)^2 is
 # first order with a second-order part) and 2.000 (body-fitted).
 ORDER_TOLERANCE = 0.1
 
 
 @pytest.fixture
-def study():
-    return copy.deepcopy(studies.load_study("poiseuille_immersed", REPOSITORY / "config" / "studies",
-                                            REPOSITORY / "workflow" / "schemas"))
+def study(load_shipped_study):
+    return load_shipped_study("poiseuille_immersed")
 
 
 def test_cases_are_methods_times_resolutions(study):
@@ -65,19 +59,19 @@ def test_effective_gap_is_the_distance_between_the_roots():
     assert fluid_poiseuille.effective_gap(y, 3.0 * (y - 0.2) * (1.3 - y)) == pytest.approx(1.1, rel=1e-12)
 
 
-def run_snakemake(workflow_copy, overrides):
+def run_snakemake(workflow_copy, overrides, build_dir):
     path = workflow_copy / "overrides.yaml"
     path.write_text(yaml.safe_dump(overrides))
     completed = subprocess.run(
         [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", str(path)],
         cwd=workflow_copy, capture_output=True, text=True, timeout=600,
-        env=dict(os.environ, FSCI_BUILD_DIR=str(BUILD_DIR)),
+        env=dict(os.environ, FSCI_BUILD_DIR=str(build_dir)),
     )
     assert completed.returncode == 0, completed.stderr[-4000:]
 
 
-def test_smoke_sweep_reports_orders_and_survives_a_failing_case(workflow_copy, study):
-    library = BUILD_DIR / "openfoam" / "lib" / "libfictitiousDomain.so"
+def test_smoke_sweep_reports_orders_and_survives_a_failing_case(workflow_copy, study, build_dir):
+    library = build_dir / "openfoam" / "lib" / "libfictitiousDomain.so"
     assert library.is_file(), f"{library} does not exist: run 'make build' first"
     for path in (workflow_copy / "config" / "studies").glob("*.yaml"):
         path.unlink()
@@ -86,7 +80,7 @@ def test_smoke_sweep_reports_orders_and_survives_a_failing_case(workflow_copy, s
     study["references"]["max_relative_error"] = {"immersed": 0.13, "immersed_centred": 1e-5,
                                                  "body_fitted": 0.004}
     (workflow_copy / "config" / "studies" / "smoke.yaml").write_text(yaml.safe_dump(study))
-    run_snakemake(workflow_copy, {"studies": ["smoke"]})
+    run_snakemake(workflow_copy, {"studies": ["smoke"]}, build_dir)
 
     results = workflow_copy / "results" / "smoke"
     summary = json.loads((results / "metrics.json").read_text())
@@ -124,7 +118,8 @@ def test_smoke_sweep_reports_orders_and_survives_a_failing_case(workflow_copy, s
     study["sweep"]["methods"] = ["immersed", "body_fitted"]
     (workflow_copy / "config" / "studies" / "broken.yaml").write_text(yaml.safe_dump(study))
     run_snakemake(workflow_copy, {"studies": ["broken"],
-                                  "tools": {"openfoam_user_lib_dir": str(workflow_copy / "nowhere")}})
+                                  "tools": {"openfoam_user_lib_dir": str(workflow_copy / "nowhere")}},
+                  build_dir)
     results = workflow_copy / "results" / "broken"
     for index in range(3):
         case = json.loads((results / f"immersed_r{index}" / "metrics.json").read_text())

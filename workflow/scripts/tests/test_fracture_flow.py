@@ -16,12 +16,11 @@ import studies
 
 REPOSITORY = Path(__file__).resolve().parents[3]
 SCHEMA_DIR = REPOSITORY / "workflow" / "schemas"
-STUDIES_DIR = REPOSITORY / "config" / "studies"
 
 
 @pytest.fixture(scope="module")
-def study():
-    return studies.load_study("fracture_flow", STUDIES_DIR, SCHEMA_DIR)
+def study(load_shipped_study):
+    return load_shipped_study("fracture_flow")
 
 
 def test_cases_and_their_parameters(study):

@@ -6,27 +6,21 @@ across the box: the flow rate is that of a gap about one cell wider (measured of
 order (measured 1.04); one rough
 case: stable, within the study's factor of the hydraulic cubic law, with its channeling map."""
 
-import copy
 import json
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 import yaml
 
-import studies
-
-REPOSITORY = Path(__file__).resolve().parents[3]
-BUILD_DIR = (REPOSITORY / os.environ.get("FSCI_BUILD_DIR", "build")).resolve()
 
 
-def test_smoke_fracture_flow_through_snakemake(workflow_copy):
-    library = BUILD_DIR / "openfoam" / "lib" / "libfictitiousDomain.so"
+
+def test_smoke_fracture_flow_through_snakemake(workflow_copy, build_dir, load_shipped_study):
+    library = build_dir / "openfoam" / "lib" / "libfictitiousDomain.so"
     assert library.is_file(), f"{library} does not exist: run 'make build' first"
-    study = copy.deepcopy(studies.load_study("fracture_flow", REPOSITORY / "config" / "studies",
-                                             REPOSITORY / "workflow" / "schemas"))
+    study = load_shipped_study("fracture_flow")
     for path in (workflow_copy / "config" / "studies").glob("*.yaml"):
         path.unlink()
     study["sweep"]["smooth"].update({"apertures": [1.0e-3], "cells_across": [24, 48, 96]})
@@ -38,7 +32,7 @@ def test_smoke_fracture_flow_through_snakemake(workflow_copy):
     completed = subprocess.run(
         [sys.executable, "-m", "snakemake", "--cores", "2", "--configfile", "overrides.yaml"],
         cwd=workflow_copy, capture_output=True, text=True, timeout=600,
-        env=dict(os.environ, FSCI_BUILD_DIR=str(BUILD_DIR)),
+        env=dict(os.environ, FSCI_BUILD_DIR=str(build_dir)),
     )
     assert completed.returncode == 0, completed.stderr[-4000:]
 
@@ -67,9 +61,8 @@ def test_smoke_fracture_flow_through_snakemake(workflow_copy):
     assert (results / "logs" / "report.log").exists()
 
 
-def test_walls_that_touch_stop_the_workflow_naming_the_study_file(workflow_copy):
-    study = copy.deepcopy(studies.load_study("fracture_flow", REPOSITORY / "config" / "studies",
-                                             REPOSITORY / "workflow" / "schemas"))
+def test_walls_that_touch_stop_the_workflow_naming_the_study_file(workflow_copy, build_dir, load_shipped_study):
+    study = load_shipped_study("fracture_flow")
     for path in (workflow_copy / "config" / "studies").glob("*.yaml"):
         path.unlink()
     study["sweep"]["rough"]["mean_apertures"] = [0.2e-3]  # twice the walls' RMS roughness
@@ -78,7 +71,7 @@ def test_walls_that_touch_stop_the_workflow_naming_the_study_file(workflow_copy)
     completed = subprocess.run(
         [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", "overrides.yaml"],
         cwd=workflow_copy, capture_output=True, text=True, timeout=300,
-        env=dict(os.environ, FSCI_BUILD_DIR=str(BUILD_DIR)),
+        env=dict(os.environ, FSCI_BUILD_DIR=str(build_dir)),
     )
     assert completed.returncode != 0
     output = completed.stdout + completed.stderr

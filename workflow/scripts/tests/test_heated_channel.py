@@ -3,7 +3,6 @@ the gap, walls from the channel's start), time controls, the bulk temperature an
 fit on synthetic fields, and the report on synthetic case metrics."""
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,15 +11,12 @@ import fluid_case
 import heated_channel
 import heated_channel_analytic as analytic
 import heated_channel_report
-import studies
 
-REPOSITORY = Path(__file__).resolve().parents[3]
 
 
 @pytest.fixture(scope="module")
-def study():
-    return studies.load_study("heated_channel", REPOSITORY / "config" / "studies",
-                              REPOSITORY / "workflow" / "schemas")
+def study(load_shipped_study):
+    return load_shipped_study("heated_channel")
 
 
 def test_specs_carry_the_inflow_through_the_gap(study):

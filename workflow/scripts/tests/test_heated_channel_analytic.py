@@ -27,10 +27,7 @@ def test_transition_between_the_limits():
     assert rates[-1] == pytest.approx(2 * hc.NUSSELT_DEVELOPED / pe[-1], rel=0.02)
 
 
-def test_bulk_temperature_and_effectiveness():
-    u = np.array([0.0, 1.0, 3.0])
-    t = np.array([5.0, 2.0, 4.0])
-    assert hc.bulk_temperature(u, t, np.ones(3)) == pytest.approx(14 / 4)
+def test_effectiveness_and_peclet_number():
     assert hc.outlet_effectiveness(1e9, 1.0, 1.0) == pytest.approx(0.0, abs=1e-6)
     assert hc.outlet_effectiveness(1e-3, 1.0, 1.0) == pytest.approx(1.0)
     assert hc.peclet(2.0, 0.5, 0.1) == pytest.approx(20.0)

@@ -10,13 +10,11 @@ import pytest
 import solid_report
 import solid_run
 import solid_studies
-import studies
 
 
 @pytest.fixture(scope="module")
-def manufactured_study(repository):
-    return studies.load_study("manufactured_elasticity", repository / "config" / "studies",
-                              repository / "workflow" / "schemas")
+def manufactured_study(load_shipped_study):
+    return load_shipped_study("manufactured_elasticity")
 
 
 def synthetic_case(case_id, series, h, errors, stable=True, reason="ok", wall=1.0):
@@ -24,16 +22,7 @@ def synthetic_case(case_id, series, h, errors, stable=True, reason="ok", wall=1.
             "stable": stable, "reason": reason}
 
 
-def write_cases(tmp_path, cases):
-    paths = []
-    for case in cases:
-        path = tmp_path / f"{case['case']}.json"
-        path.write_text(json.dumps(case))
-        paths.append(path)
-    return paths
-
-
-def test_report_fits_orders_and_gives_the_verdict(tmp_path, manufactured_study):
+def test_report_fits_orders_and_gives_the_verdict(tmp_path, manufactured_study, write_case_metrics):
     cases = []
     for r in range(2, 6):
         h = 2.0**-r
@@ -46,7 +35,7 @@ def test_report_fits_orders_and_gives_the_verdict(tmp_path, manufactured_study):
         "displacement_L2_error": None, "displacement_H1_seminorm_error": None},
         stable=False, reason="exit code 2: Newton failed"))
     summary = solid_report.write_report(
-        write_cases(tmp_path, cases), "mms", manufactured_study, tmp_path / "report.html",
+        write_case_metrics(tmp_path, cases), "mms", manufactured_study, tmp_path / "report.html",
         tmp_path / "summary.csv", tmp_path / "metrics.json")
     orders = {(o["series"], o["error"]): o for o in summary["orders"]}
     assert orders["d2_q1", "displacement_L2_error"]["observed_order"] == pytest.approx(2.0, abs=1e-12)
@@ -65,14 +54,13 @@ def test_report_fits_orders_and_gives_the_verdict(tmp_path, manufactured_study):
     assert (tmp_path / "summary.csv").read_text().count("\n") == 10
 
 
-def test_tolerances_decide_the_thermal_verdict(tmp_path, repository):
-    study = studies.load_study("thermal_expansion", repository / "config" / "studies",
-                               repository / "workflow" / "schemas")
+def test_tolerances_decide_the_thermal_verdict(tmp_path, load_shipped_study, write_case_metrics):
+    study = load_shipped_study("thermal_expansion")
     errors = {"stress_relative_error": 1e-12, "corner_displacement_relative_error": 1e-13,
               "displacement_L2_error": 1e-14}
     cases = [synthetic_case("free_plate_r0", "free_plate", 0.5, errors),
              synthetic_case("free_bar_r0", "free_bar", 0.5, dict(errors, stress_relative_error=5e-7))]
-    summary = solid_report.write_report(write_cases(tmp_path, cases), "te", study, tmp_path / "r.html",
+    summary = solid_report.write_report(write_case_metrics(tmp_path, cases), "te", study, tmp_path / "r.html",
                                         tmp_path / "s.csv", tmp_path / "m.json")
     checks = {c["error"]: c for c in summary["tolerance_checks"]}
     assert checks["stress_relative_error"]["largest"] == 5e-7
@@ -82,16 +70,15 @@ def test_tolerances_decide_the_thermal_verdict(tmp_path, repository):
     assert "stress_relative_error: largest 5.000e-07 > 3e-07" in summary["reason"]
 
 
-def test_tolerances_of_a_sweep_apply_to_its_finest_case(tmp_path, repository):
-    study = studies.load_study("cantilever", repository / "config" / "studies",
-                               repository / "workflow" / "schemas")
+def test_tolerances_of_a_sweep_apply_to_its_finest_case(tmp_path, load_shipped_study, write_case_metrics):
+    study = load_shipped_study("cantilever")
     cases = [synthetic_case("static_n10x1", "static", 0.1, {"tip_deflection_relative_error": 2e-2}),
              synthetic_case("static_n40x2", "static", 0.025, {"tip_deflection_relative_error": 1e-3}),
              synthetic_case("vibration_s25_p5", "vibration", 0.004, {"period_relative_error": 6e-3}),
              synthetic_case("vibration_s100_p5", "vibration", 0.001, {"period_relative_error": 4e-4}),
              synthetic_case("energy_s20_p100", "energy", 0.005, {"energy_drift": None}, stable=False,
                             reason="energy_drift not computed (missing in the run's outputs)")]
-    summary = solid_report.write_report(write_cases(tmp_path, cases), "c", study, tmp_path / "r.html",
+    summary = solid_report.write_report(write_case_metrics(tmp_path, cases), "c", study, tmp_path / "r.html",
                                         tmp_path / "s.csv", tmp_path / "m.json")
     checks = {c["error"]: c for c in summary["tolerance_checks"]}
     assert checks["tip_deflection_relative_error"] == {

@@ -16,10 +16,8 @@ SOLID_KINDS = ["manufactured_elasticity", "thermal_expansion", "heat_conduction"
 
 
 @pytest.fixture(scope="module")
-def shipped(repository):
-    return {kind: studies.load_study(kind, repository / "config" / "studies",
-                                     repository / "workflow" / "schemas")
-            for kind in SOLID_KINDS}
+def shipped(load_shipped_study):
+    return {kind: load_shipped_study(kind) for kind in SOLID_KINDS}
 
 
 def test_prm_text_is_deal_ii_syntax():
@@ -207,10 +205,8 @@ def test_zero_crossing_period_of_a_sampled_cosine():
     assert solid_studies.zero_crossing_period([0, 1, 2], [1.0, 2.0, 3.0]) is None
 
 
-def test_cantilever_and_cook_cases(repository):
-    load = lambda name: studies.load_study(name, repository / "config" / "studies",
-                                           repository / "workflow" / "schemas")
-    cantilever = solid_studies.study_cases(load("cantilever"))
+def test_cantilever_and_cook_cases(load_shipped_study):
+    cantilever = solid_studies.study_cases(load_shipped_study("cantilever"))
     static = cantilever["static_n40x2"]
     # Euler–Bernoulli: δ = P L³ / (3 E I) with P = 1e5 Pa × 0.05 m, I = 0.05³ / 12.
     assert static.reference["tip_deflection"] == pytest.approx(-5e3 / (3 * 200e9 * 0.05**3 / 12))
@@ -222,7 +218,7 @@ def test_cantilever_and_cook_cases(repository):
     # k = P L² / (E I) = 1: traction = E I / (L² H).
     assert large.sections["Boundary conditions"]["x_max"]["Traction"] == (
         f"0; {-200e9 * 0.05**3 / 12 / 0.05!r} * t")
-    cook = solid_studies.study_cases(load("cook_membrane"))
+    cook = solid_studies.study_cases(load_shipped_study("cook_membrane"))
     case = cook["mixed_q2_n8"]
     assert case.mesh["elements_per_edge"] == 8
     assert case.sections["Mesh"]["Source"] == "gmsh"

@@ -1,5 +1,5 @@
 """Stokes' second problem: the solution satisfies u_t = nu u_yy (finite
-differences), the plate condition and the wall shear stress formula."""
+differences) and the plate condition; bad parameters are named."""
 
 import numpy as np
 import pytest
@@ -28,15 +28,6 @@ def test_plate_condition_and_decay():
     assert np.allclose(sl.velocity(Y_PLATE, t, U, NU, OMEGA, Y_PLATE), U * np.cos(OMEGA * t), atol=1e-15)
     envelope = max(abs(sl.velocity(Y_PLATE + 3 * delta, tt, U, NU, OMEGA, Y_PLATE)) for tt in np.linspace(0, 2 * np.pi / OMEGA, 400))
     assert envelope == pytest.approx(U * np.exp(-3), rel=1e-3)
-
-
-def test_wall_shear_stress_is_the_gradient_at_the_plate():
-    delta = sl.penetration_depth(NU, OMEGA)
-    t = np.linspace(0, 2, 7)
-    dy = 1e-6 * delta
-    gradient = (sl.velocity(Y_PLATE + dy, t, U, NU, OMEGA, Y_PLATE) - sl.velocity(Y_PLATE - dy, t, U, NU, OMEGA, Y_PLATE)) / (2 * dy)
-    rho = 1.5
-    assert np.allclose(sl.wall_shear_stress(t, U, rho * NU, NU, OMEGA), rho * NU * gradient, rtol=1e-6, atol=1e-12)
 
 
 def test_bad_parameters_are_named():

@@ -2,7 +2,6 @@
 pass the driver's checks, the errors of the exact fields are zero, a perturbed field gives
 the expected error, and the time controls follow the study file."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,23 +9,19 @@ import pytest
 import fluid_case
 import stokes_layer
 import stokes_layer_analytic
-import studies
 import taylor_couette
 import taylor_couette_analytic
 
-REPOSITORY = Path(__file__).resolve().parents[3]
-SCHEMA_DIR = REPOSITORY / "workflow" / "schemas"
-STUDIES_DIR = REPOSITORY / "config" / "studies"
 
 
 @pytest.fixture(scope="module")
-def couette():
-    return studies.load_study("taylor_couette", STUDIES_DIR, SCHEMA_DIR)
+def couette(load_shipped_study):
+    return load_shipped_study("taylor_couette")
 
 
 @pytest.fixture(scope="module")
-def layer():
-    return studies.load_study("stokes_layer", STUDIES_DIR, SCHEMA_DIR)
+def layer(load_shipped_study):
+    return load_shipped_study("stokes_layer")
 
 
 def test_couette_specs_are_valid_and_rotate_the_cylinder_only(couette):
