@@ -350,7 +350,7 @@ namespace fsci::solid
   void
   ElasticitySolver<dim>::solve_linear_system()
   {
-    iterations           = solve_with_amg(system_matrix,
+    iterations           = linear_solve(system_matrix,
                                 owned_displacement,
                                 system_rhs,
                                 constraints,

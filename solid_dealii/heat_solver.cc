@@ -239,7 +239,7 @@ namespace fsci::solid
   HeatSolver<dim>::solve()
   {
     // ML's default near null space, the constants, is the heat operator's.
-    iterations          = solve_with_amg(system_matrix,
+    iterations          = linear_solve(system_matrix,
                                 owned_temperature,
                                 system_rhs,
                                 constraints,

@@ -2,12 +2,14 @@
 
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
+#include <cmath>
 #include <deal.II/base/quadrature.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 #include <memory>
 
 namespace fsci::solid
@@ -69,70 +71,116 @@ namespace fsci::solid
   }
 
 
-  unsigned int
-  solve_with_amg(const TrilinosWrappers::SparseMatrix &matrix,
-                 TrilinosWrappers::MPI::Vector        &solution,
-                 const TrilinosWrappers::MPI::Vector  &rhs,
-                 const AffineConstraints<double>      &constraints,
-                 const LinearSolverParameters         &settings,
-                 const bool                            higher_order_elements,
-                 const NearNullSpace                  &near_null_space,
-                 const bool                            symmetric)
+  namespace
   {
-    const double rhs_norm   = rhs.l2_norm();
+    unsigned int
+    solve_with_amg(const TrilinosWrappers::SparseMatrix &matrix,
+                   TrilinosWrappers::MPI::Vector        &solution,
+                   const TrilinosWrappers::MPI::Vector  &rhs,
+                   const AffineConstraints<double>      &constraints,
+                   const LinearSolverParameters         &settings,
+                   const bool                            higher_order_elements,
+                   const NearNullSpace                  &near_null_space,
+                   const bool                            symmetric)
+    {
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+      amg_data.elliptic              = true;
+      amg_data.higher_order_elements = higher_order_elements;
+      amg_data.smoother_sweeps       = 2;
+      amg_data.aggregation_threshold = settings.aggregation_threshold;
+      Teuchos::ParameterList              parameter_list;
+      std::unique_ptr<Epetra_MultiVector> default_modes;
+      amg_data.set_parameters(parameter_list, default_modes, matrix);
+
+      // deal.II 9.4's AdditionalData takes only 0/1 modes (translations);
+      // rotations need ML's pre-computed null space, which must outlive
+      // initialize().
+      std::unique_ptr<Epetra_MultiVector> modes;
+      if (!near_null_space.modes.empty())
+        {
+          const Epetra_Map &rows = matrix.trilinos_matrix().RowMap();
+          modes =
+            std::make_unique<Epetra_MultiVector>(rows,
+                                                 near_null_space.modes.size());
+          for (unsigned int m = 0; m < near_null_space.modes.size(); ++m)
+            {
+              AssertDimension(near_null_space.modes[m].size(),
+                              static_cast<std::size_t>(rows.NumMyElements()));
+              for (int row = 0; row < rows.NumMyElements(); ++row)
+                (*modes)[m][row] = near_null_space.modes[m][row];
+            }
+          parameter_list.set("null space: type", "pre-computed");
+          parameter_list.set("null space: dimension", modes->NumVectors());
+          parameter_list.set("null space: vectors", modes->Values());
+          parameter_list.set("PDE equations",
+                             static_cast<int>(
+                               near_null_space.equations_per_node));
+        }
+      TrilinosWrappers::PreconditionAMG preconditioner;
+      preconditioner.initialize(matrix, parameter_list);
+
+      SolverControl control(settings.maximum_iterations,
+                            settings.relative_tolerance * rhs.l2_norm());
+      constraints.set_zero(solution);
+      if (symmetric)
+        SolverCG<TrilinosWrappers::MPI::Vector>(control).solve(matrix,
+                                                               solution,
+                                                               rhs,
+                                                               preconditioner);
+      else
+        SolverGMRES<TrilinosWrappers::MPI::Vector>(control).solve(
+          matrix, solution, rhs, preconditioner);
+      return control.last_step();
+    }
+
+
+    void
+    solve_direct(const TrilinosWrappers::SparseMatrix &matrix,
+                 TrilinosWrappers::MPI::Vector        &solution,
+                 const TrilinosWrappers::MPI::Vector  &rhs)
+    {
+      // KLU is the one Amesos solver every Trilinos has (Debian's has no
+      // MUMPS or SuperLU_DIST); Amesos gathers the rows of all ranks.
+      SolverControl                  control(1, 0.);
+      TrilinosWrappers::SolverDirect direct(
+        control,
+        TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+      direct.solve(matrix, solution, rhs);
+      // A numerically singular matrix can factorize into inf/NaN without
+      // an Amesos error; report it like a failed iterative solve.
+      const double norm = solution.l2_norm();
+      if (!std::isfinite(norm))
+        throw SolverControl::NoConvergence(0, norm);
+    }
+  } // namespace
+
+
+  unsigned int
+  linear_solve(const TrilinosWrappers::SparseMatrix &matrix,
+               TrilinosWrappers::MPI::Vector        &solution,
+               const TrilinosWrappers::MPI::Vector  &rhs,
+               const AffineConstraints<double>      &constraints,
+               const LinearSolverParameters         &settings,
+               const bool                            higher_order_elements,
+               const NearNullSpace                  &near_null_space,
+               const bool                            symmetric)
+  {
     unsigned int iterations = 0;
-    if (rhs_norm == 0.)
+    if (rhs.l2_norm() == 0.)
       // Nothing loads the system: x = 0 on the free degrees of freedom
       // exactly, and a relative tolerance of a zero norm would never be met.
       solution = 0.;
+    else if (settings.type == "direct")
+      solve_direct(matrix, solution, rhs);
     else
-      {
-        TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-        amg_data.elliptic              = true;
-        amg_data.higher_order_elements = higher_order_elements;
-        amg_data.smoother_sweeps       = 2;
-        amg_data.aggregation_threshold = settings.aggregation_threshold;
-        Teuchos::ParameterList              parameter_list;
-        std::unique_ptr<Epetra_MultiVector> default_modes;
-        amg_data.set_parameters(parameter_list, default_modes, matrix);
-
-        // deal.II 9.4's AdditionalData takes only 0/1 modes (translations);
-        // rotations need ML's pre-computed null space, which must outlive
-        // initialize().
-        std::unique_ptr<Epetra_MultiVector> modes;
-        if (!near_null_space.modes.empty())
-          {
-            const Epetra_Map &rows = matrix.trilinos_matrix().RowMap();
-            modes                  = std::make_unique<Epetra_MultiVector>(
-              rows, near_null_space.modes.size());
-            for (unsigned int m = 0; m < near_null_space.modes.size(); ++m)
-              {
-                AssertDimension(near_null_space.modes[m].size(),
-                                static_cast<std::size_t>(rows.NumMyElements()));
-                for (int row = 0; row < rows.NumMyElements(); ++row)
-                  (*modes)[m][row] = near_null_space.modes[m][row];
-              }
-            parameter_list.set("null space: type", "pre-computed");
-            parameter_list.set("null space: dimension", modes->NumVectors());
-            parameter_list.set("null space: vectors", modes->Values());
-            parameter_list.set("PDE equations",
-                               static_cast<int>(
-                                 near_null_space.equations_per_node));
-          }
-        TrilinosWrappers::PreconditionAMG preconditioner;
-        preconditioner.initialize(matrix, parameter_list);
-
-        SolverControl control(settings.maximum_iterations,
-                              settings.relative_tolerance * rhs_norm);
-        constraints.set_zero(solution);
-        if (symmetric)
-          SolverCG<TrilinosWrappers::MPI::Vector>(control).solve(
-            matrix, solution, rhs, preconditioner);
-        else
-          SolverGMRES<TrilinosWrappers::MPI::Vector>(control).solve(
-            matrix, solution, rhs, preconditioner);
-        iterations = control.last_step();
-      }
+      iterations = solve_with_amg(matrix,
+                                  solution,
+                                  rhs,
+                                  constraints,
+                                  settings,
+                                  higher_order_elements,
+                                  near_null_space,
+                                  symmetric);
     constraints.distribute(solution);
     return iterations;
   }

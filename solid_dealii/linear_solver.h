@@ -36,27 +36,38 @@ namespace fsci::solid
   rigid_body_modes(const dealii::DoFHandler<dim> &dof_handler);
 
   /**
-   * Solve matrix x = rhs for the free degrees of freedom of `constraints`
-   * with CG (symmetric = true) or GMRES, preconditioned by Trilinos ML AMG
-   * (Chebyshev smoother, 2 sweeps, the aggregation threshold of the
-   * parameters), to the relative tolerance of `settings` times |rhs|; then
-   * distribute the constraints into x. A zero right-hand side gives x = 0
-   * (and the constrained values) without iterating. The initial guess is
-   * the incoming x with the constrained entries set to zero. Returns the
-   * number of iterations; throws SolverControl::NoConvergence.
+   * Solve matrix x = rhs for the free degrees of freedom of `constraints`,
+   * then distribute the constraints into x. A zero right-hand side gives
+   * x = 0 (and the constrained values) without a solve. Returns the number
+   * of iterations (0 for the direct solve).
+   *
+   * `settings.type` chooses the method:
+   * - cg: CG (symmetric = true) or GMRES, preconditioned by Trilinos ML AMG
+   *   (Chebyshev smoother, 2 sweeps, the aggregation threshold of the
+   *   parameters, `near_null_space`), to the relative tolerance of
+   *   `settings` times |rhs|, starting from the incoming x with the
+   *   constrained entries set to zero; throws SolverControl::NoConvergence.
+   * - direct: a sparse LU factorization, Trilinos Amesos KLU (built into
+   *   every Trilinos; Amesos gathers a distributed matrix on rank 0, so it
+   *   runs on any number of ranks but does not scale). It is there for the
+   *   small problems on which CG + AMG fails: the tangent of the nearly
+   *   incompressible neo-Hookean law at κ/μ ~ 5000 is so ill-conditioned
+   *   that CG + ML reaches only |r| ~ 3e3 after 2000 iterations on Cook's
+   *   membrane (Q2, 16 × 16, 2178 dofs). A non-finite solution (a
+   *   numerically singular matrix) throws SolverControl::NoConvergence.
    *
    * This is the one linear solve of the solid: elasticity (linear and
-   * Newton) and heat both call it.
+   * Newton) and heat all call it.
    */
   unsigned int
-  solve_with_amg(const dealii::TrilinosWrappers::SparseMatrix &matrix,
-                 dealii::TrilinosWrappers::MPI::Vector        &solution,
-                 const dealii::TrilinosWrappers::MPI::Vector  &rhs,
-                 const dealii::AffineConstraints<double>      &constraints,
-                 const LinearSolverParameters                 &settings,
-                 const bool           higher_order_elements,
-                 const NearNullSpace &near_null_space,
-                 const bool           symmetric = true);
+  linear_solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
+               dealii::TrilinosWrappers::MPI::Vector        &solution,
+               const dealii::TrilinosWrappers::MPI::Vector  &rhs,
+               const dealii::AffineConstraints<double>      &constraints,
+               const LinearSolverParameters                 &settings,
+               const bool           higher_order_elements,
+               const NearNullSpace &near_null_space,
+               const bool           symmetric = true);
 } // namespace fsci::solid
 
 #endif

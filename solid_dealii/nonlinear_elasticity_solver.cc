@@ -276,7 +276,7 @@ namespace fsci::solid
         Timer timer;
         increment = 0.;
         const unsigned int linear_iterations =
-          solve_with_amg(this->system_matrix,
+          linear_solve(this->system_matrix,
                          increment,
                          this->system_rhs,
                          this->constraints,

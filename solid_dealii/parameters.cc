@@ -296,6 +296,18 @@ namespace fsci::solid
   LinearSolverParameters::LinearSolverParameters()
       : ParameterAcceptor("Linear solver")
   {
+    add_parameter(
+      "Type",
+      type,
+      "cg: CG (GMRES for unsymmetric systems) preconditioned by ML AMG with "
+      "the near null space, iterative and scalable. direct: a sparse LU "
+      "factorization (Trilinos Amesos KLU, serial, the matrix gathered on "
+      "rank 0): for small problems whose tangent is too ill-conditioned for "
+      "CG + AMG, e.g. the nearly incompressible neo-Hookean law with "
+      "kappa/mu ~ 5000, where CG does not converge. The tolerance, "
+      "iteration and AMG entries apply to cg only.",
+      this->prm,
+      Patterns::Selection("cg|direct"));
     add_parameter("Relative tolerance",
                   relative_tolerance,
                   "CG stops when the residual is below this times the norm "

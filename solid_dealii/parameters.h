@@ -135,6 +135,8 @@ namespace fsci::solid
   public:
     LinearSolverParameters();
 
+    /** cg (CG or GMRES + ML AMG) | direct (Amesos KLU). */
+    std::string  type                  = "cg";
     double       relative_tolerance    = 1e-10;
     unsigned int maximum_iterations    = 2000;
     double       aggregation_threshold = 1e-4;

@@ -22,10 +22,14 @@ geometry:
 
 load:
   traction: 6.25e+6
-  load_steps: 10
+  # 20: with 10 steps Newton on the Q2 16 × 16 mesh leaves the basin of convergence at t = 0.9
+  # (a first increment 40 × the previous step's, residual growing to 2e8 N, on 1 and 2 ranks).
+  load_steps: 20
 
 formulations:
-  mixed_q2: {material_law: nearly incompressible neo-Hookean, degree: 2}
+  # direct: CG + ML AMG does not converge on the Q2 tangent at κ/μ ≈ 5000 from 16 × 16 on
+  # (residual 3e3 after 2000 iterations); the meshes are small enough for a sparse LU.
+  mixed_q2: {material_law: nearly incompressible neo-Hookean, degree: 2, linear_solver: direct}
   displacement_q1: {material_law: neo-Hookean, degree: 1}
 
 numerics:

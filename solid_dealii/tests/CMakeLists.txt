@@ -64,6 +64,11 @@ add_test(NAME solid.solid_finite_strain_material_tests
 fsci_solid_test(solid_cook_membrane_application_tests
   cook_membrane_application_tests.cc)
 
+# Linear solver/Type = direct (Amesos KLU) against CG + ML, and on Cook's
+# membrane.
+fsci_solid_test(solid_direct_linear_solver_tests
+  direct_linear_solver_tests.cc)
+
 # The nearly incompressible neo-Hookean element (cell level, no MPI) and
 # the Cook's membrane validation (serial, small meshes, own Newton loop):
 # they need only the cell-law library, not the rest of the solid.

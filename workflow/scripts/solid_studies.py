@@ -597,6 +597,7 @@ class CookMembrane(NoOrderFit):
                     "loaded": {"Mechanical type": "traction",
                                "Traction": f"0; {float(load['traction'])!r} * t"}})
                 sections["Time"].update({"End time": 1.0, "Time step": 1.0 / load["load_steps"]})
+                sections["Linear solver"]["Type"] = spec.get("linear_solver", "cg")
                 if "nonlinear_solver" in study["numerics"]:
                     sections["Nonlinear solver"] = {
                         name: value for name, value in study["numerics"]["nonlinear_solver"].items()}

@@ -44,6 +44,12 @@ properties:
       properties:
         material_law: {enum: [neo-Hookean, nearly incompressible neo-Hookean, St. Venant-Kirchhoff]}
         degree: {enum: [1, 2]}
+        linear_solver:
+          description: >
+            fsci-solid's "Linear solver/Type" for this formulation (absent: cg): cg (CG + ML AMG)
+            or direct (sparse LU, Amesos KLU), for the nearly incompressible tangents
+            (kappa/mu ~ 5000) that CG + AMG does not converge on
+          enum: [cg, direct]
   numerics:
     type: object
     additionalProperties: false

@@ -223,6 +223,9 @@ def test_cantilever_and_cook_cases(load_shipped_study):
     assert case.mesh["elements_per_edge"] == 8
     assert case.sections["Mesh"]["Source"] == "gmsh"
     assert case.sections["Materials"]["membrane"]["Young's modulus"] == pytest.approx(2 * 80.194e6 * 1.4999)
+    # The study chooses the direct solve for the mixed element; the default stays CG.
+    assert case.sections["Linear solver"]["Type"] == "direct"
+    assert cook["displacement_q1_n8"].sections["Linear solver"]["Type"] == "cg"
 
 
 def test_quadrilateral_mesh_has_the_named_body_and_edges(tmp_path):
