@@ -14,6 +14,7 @@
 #include <mutex>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
 
 namespace fsci::transfer
 {
@@ -859,6 +860,14 @@ namespace fsci::transfer
     // sparsity pattern comes out the same.
     void
     assemble(bool reuse);
+
+    // What the factories share: checks both meshes, builds their sides in
+    // the spaces of their kinds, and assembles.
+    template <typename SourceMesh, typename TargetMesh>
+    static std::unique_ptr<Implementation>
+    assembled(const SourceMesh        &source,
+              const TargetMesh        &target,
+              const ProjectionOptions &options);
   };
 
   L2Projection::Implementation::SolidCell
@@ -1323,29 +1332,53 @@ namespace fsci::transfer
     }
   } // namespace
 
+  template <typename SourceMesh, typename TargetMesh>
+  std::unique_ptr<L2Projection::Implementation>
+  L2Projection::Implementation::assembled(const SourceMesh        &source,
+                                          const TargetMesh        &target,
+                                          const ProjectionOptions &options)
+  {
+    // The kind of mesh decides the space: a finite element mesh carries a
+    // nodal field, a polyhedral mesh a cellwise one.
+    constexpr bool nodal_source = std::is_same_v<SourceMesh, FiniteElementMesh>;
+    constexpr bool nodal_target = std::is_same_v<TargetMesh, FiniteElementMesh>;
+    const int      threads      = std::max(1, options.threads);
+    validate(source, threads);
+    validate(target, threads);
+    check_dimensions(source.dim, source.name, target.dim, target.name);
+    auto implementation = std::make_unique<Implementation>();
+    implementation->source_space =
+      nodal_source ? Space::nodal : Space::cellwise;
+    implementation->target_space =
+      nodal_target ? Space::nodal : Space::cellwise;
+    implementation->options = options;
+    implementation->dim     = source.dim;
+    // Only a nodal target needs the dual basis (the `true`).
+    if constexpr (nodal_source)
+      implementation->source_nodal =
+        make_finite_element_side(source, false, threads);
+    else
+      implementation->source_cellwise = make_polyhedral_side(source, threads);
+    if constexpr (nodal_target)
+      implementation->target_nodal =
+        make_finite_element_side(target, true, threads);
+    else
+      implementation->target_cellwise = make_polyhedral_side(target, threads);
+    const std::vector<double> &source_measures =
+      nodal_source ? implementation->source_nodal.measures :
+                     implementation->source_cellwise.measures;
+    implementation->source_measure =
+      std::accumulate(source_measures.begin(), source_measures.end(), 0.0);
+    implementation->assemble(false);
+    return implementation;
+  }
+
   L2Projection
   L2Projection::nodal_to_cellwise(const FiniteElementMesh &source,
                                   const PolyhedralMesh    &target,
                                   const ProjectionOptions &options)
   {
-    const int threads = std::max(1, options.threads);
-    validate(source, threads);
-    validate(target, threads);
-    check_dimensions(source.dim, source.name, target.dim, target.name);
-    auto implementation          = std::make_unique<Implementation>();
-    implementation->source_space = Space::nodal;
-    implementation->target_space = Space::cellwise;
-    implementation->options      = options;
-    implementation->dim          = source.dim;
-    implementation->source_nodal =
-      make_finite_element_side(source, false, threads);
-    implementation->target_cellwise = make_polyhedral_side(target, threads);
-    implementation->source_measure =
-      std::accumulate(implementation->source_nodal.measures.begin(),
-                      implementation->source_nodal.measures.end(),
-                      0.0);
-    implementation->assemble(false);
-    return L2Projection(std::move(implementation));
+    return L2Projection(Implementation::assembled(source, target, options));
   }
 
   L2Projection
@@ -1353,24 +1386,7 @@ namespace fsci::transfer
                                   const FiniteElementMesh &target,
                                   const ProjectionOptions &options)
   {
-    const int threads = std::max(1, options.threads);
-    validate(source, threads);
-    validate(target, threads);
-    check_dimensions(source.dim, source.name, target.dim, target.name);
-    auto implementation             = std::make_unique<Implementation>();
-    implementation->source_space    = Space::cellwise;
-    implementation->target_space    = Space::nodal;
-    implementation->options         = options;
-    implementation->dim             = source.dim;
-    implementation->source_cellwise = make_polyhedral_side(source, threads);
-    implementation->target_nodal =
-      make_finite_element_side(target, true, threads);
-    implementation->source_measure =
-      std::accumulate(implementation->source_cellwise.measures.begin(),
-                      implementation->source_cellwise.measures.end(),
-                      0.0);
-    implementation->assemble(false);
-    return L2Projection(std::move(implementation));
+    return L2Projection(Implementation::assembled(source, target, options));
   }
 
   L2Projection
@@ -1378,25 +1394,7 @@ namespace fsci::transfer
                                const FiniteElementMesh &target,
                                const ProjectionOptions &options)
   {
-    const int threads = std::max(1, options.threads);
-    validate(source, threads);
-    validate(target, threads);
-    check_dimensions(source.dim, source.name, target.dim, target.name);
-    auto implementation          = std::make_unique<Implementation>();
-    implementation->source_space = Space::nodal;
-    implementation->target_space = Space::nodal;
-    implementation->options      = options;
-    implementation->dim          = source.dim;
-    implementation->source_nodal =
-      make_finite_element_side(source, false, threads);
-    implementation->target_nodal =
-      make_finite_element_side(target, true, threads);
-    implementation->source_measure =
-      std::accumulate(implementation->source_nodal.measures.begin(),
-                      implementation->source_nodal.measures.end(),
-                      0.0);
-    implementation->assemble(false);
-    return L2Projection(std::move(implementation));
+    return L2Projection(Implementation::assembled(source, target, options));
   }
 
   L2Projection::L2Projection(std::unique_ptr<Implementation> implementation)
@@ -1479,42 +1477,48 @@ namespace fsci::transfer
                                                 components);
   }
 
+  namespace
+  {
+    // matrix^T values, after checking the size of values; `what` names the
+    // caller and its argument in the error.
+    std::vector<double>
+    checked_multiply_transpose(const SparseMatrix        &matrix,
+                               const std::vector<double> &values,
+                               int                        components,
+                               const std::string         &what)
+    {
+      if (values.size() != static_cast<std::size_t>(matrix.n_rows) * components)
+        throw InputError(
+          what + " has " + std::to_string(values.size()) +
+          " values, expected " +
+          std::to_string(static_cast<std::size_t>(matrix.n_rows) * components));
+      std::vector<double> source_side(static_cast<std::size_t>(matrix.n_cols) *
+                                      components);
+      matrix.multiply_transpose(values.data(), source_side.data(), components);
+      return source_side;
+    }
+  } // namespace
+
   std::vector<double>
   L2Projection::apply_transpose(const std::vector<double> &target_side,
                                 int                        components) const
   {
-    const auto &matrix = implementation->transfer;
-    if (target_side.size() !=
-        static_cast<std::size_t>(matrix.n_rows) * components)
-      throw InputError(
-        "L2Projection::apply_transpose: the target field has " +
-        std::to_string(target_side.size()) + " values, expected " +
-        std::to_string(static_cast<std::size_t>(matrix.n_rows) * components));
-    std::vector<double> source_side(static_cast<std::size_t>(matrix.n_cols) *
-                                    components);
-    matrix.multiply_transpose(target_side.data(),
-                              source_side.data(),
-                              components);
-    return source_side;
+    return checked_multiply_transpose(
+      implementation->transfer,
+      target_side,
+      components,
+      "L2Projection::apply_transpose: the target field");
   }
 
   std::vector<double>
   L2Projection::integrate_density(const std::vector<double> &target_density,
                                   int                        components) const
   {
-    const auto &matrix = implementation->coupling;
-    if (target_density.size() !=
-        static_cast<std::size_t>(matrix.n_rows) * components)
-      throw InputError(
-        "L2Projection::integrate_density: the density has " +
-        std::to_string(target_density.size()) + " values, expected " +
-        std::to_string(static_cast<std::size_t>(matrix.n_rows) * components));
-    std::vector<double> source_side(static_cast<std::size_t>(matrix.n_cols) *
-                                    components);
-    matrix.multiply_transpose(target_density.data(),
-                              source_side.data(),
-                              components);
-    return source_side;
+    return checked_multiply_transpose(
+      implementation->coupling,
+      target_density,
+      components,
+      "L2Projection::integrate_density: the density");
   }
 
   const SparseMatrix &

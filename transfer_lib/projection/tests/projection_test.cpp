@@ -104,12 +104,13 @@ namespace
     return measure;
   }
 
-  // L2 norm of (u_h - f) for the P1 field u_h on a simplex mesh, with the
-  // degree-8 simplex rule.
+  // L2 norm of (u - f) on a simplex mesh with the degree-8 simplex rule; u is
+  // given on each cell by the barycentric coordinates of the point.
   double
-  l2_error_p1(const FiniteElementMesh   &mesh,
-              const std::vector<double> &values,
-              const Field               &f)
+  l2_error_on_simplices(
+    const FiniteElementMesh                                            &mesh,
+    const std::function<double(Index cell, const double *barycentric)> &u,
+    const Field                                                        &f)
   {
     const auto rule     = mesh.dim == 2 ?
                             fsci::transfer::geometry::triangle_quadrature(8) :
@@ -119,19 +120,36 @@ namespace
     for (Index cell = 0; cell < mesh.n_cells(); ++cell)
       for (int q = 0; q < rule.n_points; ++q)
         {
-          Point  x{0, 0, 0};
-          double u = 0.0;
+          const double *barycentric = rule.barycentric + q * (mesh.dim + 1);
+          Point         x{0, 0, 0};
           for (int v = 0; v <= mesh.dim; ++v)
             {
-              const double b    = rule.barycentric[q * (mesh.dim + 1) + v];
-              const Index  node = mesh.cell_nodes[mesh.cell_offsets[cell] + v];
-              u += b * values[node];
+              const Index node = mesh.cell_nodes[mesh.cell_offsets[cell] + v];
               for (int d = 0; d < mesh.dim; ++d)
-                x[d] += b * mesh.points[node * mesh.dim + d];
+                x[d] += barycentric[v] * mesh.points[node * mesh.dim + d];
             }
-          sum += rule.weights[q] * measures[cell] * std::pow(u - f(x), 2);
+          sum += rule.weights[q] * measures[cell] *
+                 std::pow(u(cell, barycentric) - f(x), 2);
         }
     return std::sqrt(sum);
+  }
+
+  // L2 norm of (u_h - f) for the P1 field u_h on a simplex mesh.
+  double
+  l2_error_p1(const FiniteElementMesh   &mesh,
+              const std::vector<double> &values,
+              const Field               &f)
+  {
+    return l2_error_on_simplices(
+      mesh,
+      [&](Index cell, const double *barycentric) {
+        double u = 0.0;
+        for (int v = 0; v <= mesh.dim; ++v)
+          u += barycentric[v] *
+               values[mesh.cell_nodes[mesh.cell_offsets[cell] + v]];
+        return u;
+      },
+      f);
   }
 
   // L2 norm of (u_c - f) for cell values u_c on the cells of a simplex mesh.
@@ -140,25 +158,8 @@ namespace
               const std::vector<double> &values,
               const Field               &f)
   {
-    const auto rule     = mesh.dim == 2 ?
-                            fsci::transfer::geometry::triangle_quadrature(8) :
-                            fsci::transfer::geometry::tetrahedron_quadrature(8);
-    const auto measures = cell_measures(mesh);
-    double     sum      = 0.0;
-    for (Index cell = 0; cell < mesh.n_cells(); ++cell)
-      for (int q = 0; q < rule.n_points; ++q)
-        {
-          Point x{0, 0, 0};
-          for (int v = 0; v <= mesh.dim; ++v)
-            for (int d = 0; d < mesh.dim; ++d)
-              x[d] += rule.barycentric[q * (mesh.dim + 1) + v] *
-                      mesh.points[mesh.cell_nodes[mesh.cell_offsets[cell] + v] *
-                                    mesh.dim +
-                                  d];
-          sum +=
-            rule.weights[q] * measures[cell] * std::pow(values[cell] - f(x), 2);
-        }
-    return std::sqrt(sum);
+    return l2_error_on_simplices(
+      mesh, [&](Index cell, const double *) { return values[cell]; }, f);
   }
 
   const Field affine = [](const Point &x) {
@@ -595,76 +596,81 @@ namespace
                        std::log(double(n[i + 1]) / n[i]));
     return result;
   }
+
+  // A refinement study in dim: for each target resolution n, l2_error of a
+  // projection from a perturbed simplex source 1.37 times finer onto a
+  // simplex target. Prints the errors and the measured orders (returned)
+  // under the label.
+  std::vector<double>
+  measured_orders(
+    const std::string                                            &label,
+    int                                                           dim,
+    const std::function<double(const FiniteElementMesh &source,
+                               const FiniteElementMesh &target)> &l2_error)
+  {
+    const std::vector<int> n = dim == 2 ? std::vector<int>{8, 16, 32, 64} :
+                                          std::vector<int>{4, 8, 12, 16};
+    std::vector<double>    errors;
+    for (int target_n : n)
+      {
+        const int source_n = static_cast<int>(std::lround(1.37 * target_n));
+        auto      source   = simplex_grid(dim, {source_n, source_n, source_n});
+        perturb_interior(source, 0.2 / source_n);
+        const auto target =
+          simplex_grid(dim, {target_n, target_n, target_n}, {}, true);
+        errors.push_back(l2_error(source, target));
+      }
+    const auto measured = orders(n, errors);
+    std::cout << "[ figures  ] " << label << " " << dim << "D L2 errors";
+    for (double e : errors)
+      std::cout << " " << e;
+    std::cout << "; orders";
+    for (double order : measured)
+      std::cout << " " << order;
+    std::cout << "\n";
+    return measured;
+  }
 } // namespace
 
 TEST(Convergence, NodalToNodalIsSecondOrder)
 {
   for (int dim : {2, 3})
-    {
-      const std::vector<int> n = dim == 2 ? std::vector<int>{8, 16, 32, 64} :
-                                            std::vector<int>{4, 8, 12, 16};
-      std::vector<double>    errors;
-      for (int target_n : n)
-        {
-          const int source_n = static_cast<int>(std::lround(1.37 * target_n));
-          auto      source = simplex_grid(dim, {source_n, source_n, source_n});
-          perturb_interior(source, 0.2 / source_n);
-          const auto target =
-            simplex_grid(dim, {target_n, target_n, target_n}, {}, true);
-          const auto projection = L2Projection::nodal_to_nodal(source, target);
-          EXPECT_EQ(projection.uncovered_target_dofs(), 0);
-          errors.push_back(l2_error_p1(
-            target, projection.apply(nodal_values(source, smooth)), smooth));
-        }
-      const auto measured = orders(n, errors);
-      std::cout << "[ figures  ] P1 -> P1 " << dim << "D L2 errors";
-      for (double e : errors)
-        std::cout << " " << e;
-      std::cout << "; orders";
-      for (double order : measured)
-        std::cout << " " << order;
-      std::cout << "\n";
-      for (double order : measured)
-        EXPECT_GE(order, 1.9);
-    }
+    for (double order :
+         measured_orders("P1 -> P1",
+                         dim,
+                         [](const FiniteElementMesh &source,
+                            const FiniteElementMesh &target) {
+                           const auto projection =
+                             L2Projection::nodal_to_nodal(source, target);
+                           EXPECT_EQ(projection.uncovered_target_dofs(), 0);
+                           return l2_error_p1(target,
+                                              projection.apply(
+                                                nodal_values(source, smooth)),
+                                              smooth);
+                         }))
+      EXPECT_GE(order, 1.9);
 }
 
 TEST(Convergence, NodalToCellwiseIsFirstOrder)
 {
   for (int dim : {2, 3})
-    {
-      const std::vector<int> n = dim == 2 ? std::vector<int>{8, 16, 32, 64} :
-                                            std::vector<int>{4, 8, 12, 16};
-      std::vector<double>    errors;
-      for (int fluid_n : n)
-        {
-          const int source_n = static_cast<int>(std::lround(1.37 * fluid_n));
-          auto      solid = simplex_grid(dim, {source_n, source_n, source_n});
-          perturb_interior(solid, 0.2 / source_n);
-          const auto fluid_cells =
-            simplex_grid(dim, {fluid_n, fluid_n, fluid_n}, {}, true);
-          const auto projection =
-            L2Projection::nodal_to_cellwise(solid, to_polyhedral(fluid_cells));
-          errors.push_back(
-            l2_error_p0(fluid_cells,
-                        projection.apply(nodal_values(solid, smooth)),
-                        smooth));
-        }
-      const auto measured = orders(n, errors);
-      std::cout << "[ figures  ] P1 -> P0 " << dim << "D L2 errors";
-      for (double e : errors)
-        std::cout << " " << e;
-      std::cout << "; orders";
-      for (double order : measured)
-        std::cout << " " << order;
-      std::cout << "\n";
-      // A cell-wise constant approximates a smooth field to first order.
-      for (double order : measured)
-        {
-          EXPECT_GT(order, 0.9);
-          EXPECT_LT(order, 1.2);
-        }
-    }
+    for (double order : measured_orders(
+           "P1 -> P0",
+           dim,
+           [](const FiniteElementMesh &solid,
+              const FiniteElementMesh &fluid_cells) {
+             const auto projection =
+               L2Projection::nodal_to_cellwise(solid,
+                                               to_polyhedral(fluid_cells));
+             return l2_error_p0(fluid_cells,
+                                projection.apply(nodal_values(solid, smooth)),
+                                smooth);
+           }))
+      {
+        // A cell-wise constant approximates a smooth field to first order.
+        EXPECT_GT(order, 0.9);
+        EXPECT_LT(order, 1.2);
+      }
 }
 
 TEST(CellwiseToNodal, ConstantsConservationAndCover)
@@ -849,6 +855,16 @@ namespace
       EXPECT_NEAR(a.values[k], b.values[k], tolerance * std::abs(b.values[k]))
         << k;
   }
+
+  // Both matrices of two projections agree to the relative tolerance.
+  void
+  expect_same_matrices(const L2Projection &a,
+                       const L2Projection &b,
+                       double              tolerance)
+  {
+    expect_same_matrix(a.coupling_matrix(), b.coupling_matrix(), tolerance);
+    expect_same_matrix(a.transfer_matrix(), b.transfer_matrix(), tolerance);
+  }
 } // namespace
 
 TEST(UpdatePoints, ReusesThePatternForSmallMovesAndRebuildsForLargeOnes)
@@ -868,12 +884,7 @@ TEST(UpdatePoints, ReusesThePatternForSmallMovesAndRebuildsForLargeOnes)
   EXPECT_TRUE(projection.statistics().sparsity_reused);
   EXPECT_EQ(projection.coupling_matrix().values.data(), values_before);
   const auto fresh = L2Projection::nodal_to_cellwise(moved, fluid);
-  expect_same_matrix(projection.coupling_matrix(),
-                     fresh.coupling_matrix(),
-                     1e-14);
-  expect_same_matrix(projection.transfer_matrix(),
-                     fresh.transfer_matrix(),
-                     1e-14);
+  expect_same_matrices(projection, fresh, 1e-14);
   EXPECT_NEAR(projection.overlap_measure(), fresh.overlap_measure(), 1e-15);
 
   // A large move: other fluid cells, a new pattern, still right.
@@ -881,12 +892,7 @@ TEST(UpdatePoints, ReusesThePatternForSmallMovesAndRebuildsForLargeOnes)
   EXPECT_FALSE(projection.update_points(moved.points));
   EXPECT_FALSE(projection.statistics().sparsity_reused);
   const auto fresh_far = L2Projection::nodal_to_cellwise(moved, fluid);
-  expect_same_matrix(projection.coupling_matrix(),
-                     fresh_far.coupling_matrix(),
-                     1e-14);
-  expect_same_matrix(projection.transfer_matrix(),
-                     fresh_far.transfer_matrix(),
-                     1e-14);
+  expect_same_matrices(projection, fresh_far, 1e-14);
   const double volume = total(cell_measures(moved));
   EXPECT_NEAR(total(projection.coupling_matrix().values),
               volume,
@@ -920,8 +926,7 @@ TEST(Threads, TwoThreadsGiveTheSameMatricesAsOne)
   const auto b = L2Projection::nodal_to_cellwise(solid, fluid, two);
   EXPECT_EQ(a.statistics().threads, 1);
   EXPECT_EQ(b.statistics().threads, 2);
-  expect_same_matrix(a.coupling_matrix(), b.coupling_matrix(), 1e-14);
-  expect_same_matrix(a.transfer_matrix(), b.transfer_matrix(), 1e-14);
+  expect_same_matrices(a, b, 1e-14);
   const auto c = L2Projection::cellwise_to_nodal(fluid, solid, one);
   const auto d = L2Projection::cellwise_to_nodal(fluid, solid, two);
   expect_same_matrix(c.transfer_matrix(), d.transfer_matrix(), 1e-14);
