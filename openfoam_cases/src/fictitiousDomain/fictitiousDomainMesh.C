@@ -373,3 +373,75 @@ Foam::scalar Foam::fv::fictitiousDomainHeatCapacity(const fvMesh& mesh)
     }
     return 1;
 }
+
+
+Foam::fileName Foam::fv::fictitiousDomainBodyMeshFile
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs
+)
+{
+    fileName bodyMeshFile = coeffs.get<fileName>("bodyMesh");
+    bodyMeshFile.expand();
+    if (!bodyMeshFile.isAbsolute())
+    {
+        bodyMeshFile = mesh.time().globalPath()/bodyMeshFile;
+    }
+    return bodyMeshFile;
+}
+
+
+Foam::scalar Foam::fv::fictitiousDomainPositiveEntry
+(
+    const dictionary& coeffs,
+    const word& optionName,
+    const word& keyword,
+    const scalar defaultValue
+)
+{
+    const scalar value = coeffs.lookupOrDefault<scalar>(keyword, defaultValue);
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "'" << keyword << "' of fvOption " << optionName
+            << " must be positive, got " << value << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::autoPtr<Foam::OFstream> Foam::fv::fictitiousDomainOutputFile
+(
+    const Time& time,
+    const word& optionName,
+    const word& file,
+    const std::string& header
+)
+{
+    autoPtr<OFstream> stream;
+    if (Pstream::master())
+    {
+        const fileName directory =
+            time.globalPath()/"postProcessing"/optionName/time.timeName();
+        mkDir(directory);
+        stream.reset(new OFstream(directory/file));
+        stream().precision(16);
+        stream() << header.c_str() << nl;
+    }
+    return stream;
+}
+
+
+void Foam::fv::fictitiousDomainCopyCoveredFraction
+(
+    const ::fsci::fluid::FictitiousDomainBody& body,
+    volScalarField& chi
+)
+{
+    const std::vector<double>& fraction = body.covered_fraction();
+    forAll(chi, celli)
+    {
+        chi[celli] = fraction[celli];
+    }
+    chi.correctBoundaryConditions();
+}

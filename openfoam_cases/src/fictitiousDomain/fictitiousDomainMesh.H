@@ -3,14 +3,18 @@
     share: the fluid mesh as transfer_lib sees it, the body read onto it,
     its motion (Function1s of time) read from the `motion` block, the rule
     for a body leaving the domain, and the transport coefficient that scales
-    the penalty, so that both hand FictitiousDomainBody the same cells and
-    check their input the same way.
+    the penalty, their common dictionary entries, covered-fraction field,
+    source-term fields and postProcessing CSV file, so that both hand
+    FictitiousDomainBody the same cells and check their input the same way.
 \*---------------------------------------------------------------------------*/
 
 #ifndef fictitiousDomainMesh_H
 #define fictitiousDomainMesh_H
 
 #include "fvMesh.H"
+#include "volFields.H"
+#include "OFstream.H"
+#include "autoPtr.H"
 
 #include "fictitious_domain_body.hpp"
 
@@ -117,6 +121,67 @@ std::unique_ptr<::fsci::fluid::FictitiousDomainBody> fictitiousDomainBody
 // rho*Cp of constant/transportProperties when both are there (the heat of
 // the penalty in watts), else 1 (kinematic heat, K m^3/s).
 scalar fictitiousDomainHeatCapacity(const fvMesh& mesh);
+
+// The `bodyMesh` entry of `coeffs` (required; get<> fails naming the
+// dictionary's file and the key), environment variables expanded, relative to
+// the case directory.
+fileName fictitiousDomainBodyMeshFile
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs
+);
+
+// The entry `keyword` of `coeffs` (default `defaultValue`); a value <= 0 is a
+// fatal IO error naming the keyword and the fvOption.
+scalar fictitiousDomainPositiveEntry
+(
+    const dictionary& coeffs,
+    const word& optionName,
+    const word& keyword,
+    const scalar defaultValue
+);
+
+// On the master: postProcessing/<optionName>/<start time>/<file> with its
+// `header` line, 16 digits; elsewhere empty (the rows are reduced first).
+autoPtr<OFstream> fictitiousDomainOutputFile
+(
+    const Time& time,
+    const word& optionName,
+    const word& file,
+    const std::string& header
+);
+
+// Copies the body's covered fraction into `chi` (the written field).
+void fictitiousDomainCopyCoveredFraction
+(
+    const ::fsci::fluid::FictitiousDomainBody& body,
+    volScalarField& chi
+);
+
+// A cell field of the source term, neither read nor written nor registered.
+template<class Type>
+DimensionedField<Type, volMesh> fictitiousDomainSourceField
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dimensioned<Type>& value
+)
+{
+    return DimensionedField<Type, volMesh>
+    (
+        IOobject
+        (
+            name,
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        value
+    );
+}
 
 } // End namespace fv
 } // End namespace Foam

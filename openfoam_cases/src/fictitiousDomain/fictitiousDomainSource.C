@@ -116,18 +116,13 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
     multiplier_.oldTime();
     copyCellData();
 
-    if (Pstream::master())
-    {
-        const fileName directory =
-            time.globalPath()/"postProcessing"/name_/time.timeName();
-        mkDir(directory);
-        forceFile_.reset(new OFstream(directory/"force.csv"));
-        forceFile_().precision(16);
-        forceFile_()
-            << "time,force_x,force_y,force_z,torque_x,torque_y,torque_z,"
-            << "max_constraint_violation,centre_x,centre_y,centre_z,"
-            << "rotation_x,rotation_y,rotation_z" << nl;
-    }
+    forceFile_ = fictitiousDomainOutputFile
+    (
+        time, name_, "force.csv",
+        "time,force_x,force_y,force_z,torque_x,torque_y,torque_z,"
+        "max_constraint_violation,centre_x,centre_y,centre_z,"
+        "rotation_x,rotation_y,rotation_z"
+    );
 
     Info<< incrIndent << indent << "- body " << bodyMeshFile_
         << ": covered volume " << gSum(chi_.primitiveField()*mesh_.V().field())
@@ -138,16 +133,15 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
 
 void Foam::fv::fictitiousDomainSource::copyCellData()
 {
-    const std::vector<double>& chi = body_->covered_fraction();
+    fictitiousDomainCopyCoveredFraction(*body_, chi_);
     const std::vector<double> forceDensity = body_->force_density();
     const std::vector<double>& multiplier = body_->multiplier();
     const std::vector<double>& solidVelocity = body_->solid_velocity();
     // Through primitiveFieldRef, so that the field keeps its old-time value
     // (the last good state fictitiousDomainFoam writes when a step fails).
     vectorField& multiplierField = multiplier_.primitiveFieldRef();
-    forAll(chi_, celli)
+    forAll(forceDensity_, celli)
     {
-        chi_[celli] = chi[celli];
         forceDensity_[celli] = vector
         (
             forceDensity[3*celli],
@@ -167,7 +161,6 @@ void Foam::fv::fictitiousDomainSource::copyCellData()
             multiplier[3*celli + 2]
         );
     }
-    chi_.correctBoundaryConditions();
     forceDensity_.correctBoundaryConditions();
     solidVelocity_.correctBoundaryConditions();
     multiplier_.correctBoundaryConditions();
@@ -324,32 +317,16 @@ void Foam::fv::fictitiousDomainSource::addSup
     const std::vector<double>& solidVelocity = body_->solid_velocity();
     const std::vector<double>& multiplier = body_->multiplier();
 
-    volScalarField::Internal implicitCoefficient
+    volScalarField::Internal implicitCoefficient = fictitiousDomainSourceField
     (
-        IOobject
-        (
-            name_ + ":implicitCoefficient",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
         mesh_,
+        name_ + ":implicitCoefficient",
         dimensionedScalar(dimless/dimTime, Zero)
     );
-    volVectorField::Internal explicitPart
+    volVectorField::Internal explicitPart = fictitiousDomainSourceField
     (
-        IOobject
-        (
-            name_ + ":explicitPart",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
         mesh_,
+        name_ + ":explicitPart",
         dimensionedVector(dimAcceleration, Zero)
     );
     forAll(implicitCoefficient, celli)
@@ -379,30 +356,12 @@ bool Foam::fv::fictitiousDomainSource::read(const dictionary& dict)
     fieldNames_ = coeffs_.lookupOrDefault<wordList>("fields", wordList(1, "U"));
     applied_.setSize(fieldNames_.size(), false);
 
-    // get<> fails with the dictionary's file and the missing key named.
-    bodyMeshFile_ = coeffs_.get<fileName>("bodyMesh");
-    bodyMeshFile_.expand();
-    if (!bodyMeshFile_.isAbsolute())
-    {
-        bodyMeshFile_ = mesh_.time().globalPath()/bodyMeshFile_;
-    }
+    bodyMeshFile_ = fictitiousDomainBodyMeshFile(mesh_, coeffs_);
     physicalGroup_ = coeffs_.lookupOrDefault<label>("physicalGroup", -1);
 
-    penaltyFactor_ = coeffs_.lookupOrDefault<scalar>("penaltyFactor", 1);
-    if (!(penaltyFactor_ > 0))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "'penaltyFactor' of fvOption " << name_
-            << " must be positive, got " << penaltyFactor_
-            << exit(FatalIOError);
-    }
-    rho_ = coeffs_.lookupOrDefault<scalar>("rho", 1);
-    if (!(rho_ > 0))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "'rho' of fvOption " << name_ << " must be positive, got "
-            << rho_ << exit(FatalIOError);
-    }
+    penaltyFactor_ =
+        fictitiousDomainPositiveEntry(coeffs_, name_, "penaltyFactor", 1);
+    rho_ = fictitiousDomainPositiveEntry(coeffs_, name_, "rho", 1);
 
     return true;
 }

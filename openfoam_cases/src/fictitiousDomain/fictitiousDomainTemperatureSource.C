@@ -82,22 +82,11 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
     );
     body_->set_uniform_temperature(bodyTemperature_->value(time.value()));
 
-    const std::vector<double>& chi = body_->covered_fraction();
-    forAll(chi_, celli)
-    {
-        chi_[celli] = chi[celli];
-    }
-    chi_.correctBoundaryConditions();
-
-    if (Pstream::master())
-    {
-        const fileName directory =
-            time.globalPath()/"postProcessing"/name_/time.timeName();
-        mkDir(directory);
-        heatFlowFile_.reset(new OFstream(directory/"heatFlow.csv"));
-        heatFlowFile_().precision(16);
-        heatFlowFile_() << "time,heat_flow" << nl;
-    }
+    fictitiousDomainCopyCoveredFraction(*body_, chi_);
+    heatFlowFile_ = fictitiousDomainOutputFile
+    (
+        time, name_, "heatFlow.csv", "time,heat_flow"
+    );
 
     Info<< incrIndent << indent << "- body " << bodyMeshFile_
         << ": covered volume " << gSum(chi_.primitiveField()*mesh_.V().field())
@@ -201,12 +190,7 @@ void Foam::fv::fictitiousDomainTemperatureSource::addSup
     {
         fictitiousDomainMove(*body_, name_, time.value());
         overlapCheck_->check(*body_, time.value());
-        const std::vector<double>& chi = body_->covered_fraction();
-        forAll(chi_, celli)
-        {
-            chi_[celli] = chi[celli];
-        }
-        chi_.correctBoundaryConditions();
+        fictitiousDomainCopyCoveredFraction(*body_, chi_);
     }
     if (!nodalTemperatureGiven_)
     {
@@ -218,32 +202,16 @@ void Foam::fv::fictitiousDomainTemperatureSource::addSup
     const std::vector<double>& chi = body_->covered_fraction();
     const std::vector<double>& solidTemperature = body_->solid_temperature();
 
-    volScalarField::Internal implicitCoefficient
+    volScalarField::Internal implicitCoefficient = fictitiousDomainSourceField
     (
-        IOobject
-        (
-            name_ + ":implicitCoefficient",
-            time.timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
         mesh_,
+        name_ + ":implicitCoefficient",
         dimensionedScalar(dimless/dimTime, Zero)
     );
-    volScalarField::Internal explicitPart
+    volScalarField::Internal explicitPart = fictitiousDomainSourceField
     (
-        IOobject
-        (
-            name_ + ":explicitPart",
-            time.timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
         mesh_,
+        name_ + ":explicitPart",
         dimensionedScalar(T.dimensions()/dimTime, Zero)
     );
     forAll(implicitCoefficient, celli)
@@ -268,13 +236,7 @@ bool Foam::fv::fictitiousDomainTemperatureSource::read(const dictionary& dict)
     fieldNames_ = coeffs_.lookupOrDefault<wordList>("fields", wordList(1, "T"));
     applied_.setSize(fieldNames_.size(), false);
 
-    // get<> fails with the dictionary's file and the missing key named.
-    bodyMeshFile_ = coeffs_.get<fileName>("bodyMesh");
-    bodyMeshFile_.expand();
-    if (!bodyMeshFile_.isAbsolute())
-    {
-        bodyMeshFile_ = mesh_.time().globalPath()/bodyMeshFile_;
-    }
+    bodyMeshFile_ = fictitiousDomainBodyMeshFile(mesh_, coeffs_);
     physicalGroup_ = coeffs_.lookupOrDefault<label>("physicalGroup", -1);
     if (!coeffs_.found("temperature"))
     {
@@ -284,14 +246,8 @@ bool Foam::fv::fictitiousDomainTemperatureSource::read(const dictionary& dict)
     }
     bodyTemperature_ = Function1<scalar>::New("temperature", coeffs_);
 
-    penaltyFactor_ = coeffs_.lookupOrDefault<scalar>("penaltyFactor", 1e6);
-    if (!(penaltyFactor_ > 0))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "'penaltyFactor' of fvOption " << name_
-            << " must be positive, got " << penaltyFactor_
-            << exit(FatalIOError);
-    }
+    penaltyFactor_ =
+        fictitiousDomainPositiveEntry(coeffs_, name_, "penaltyFactor", 1e6);
 
     return true;
 }
