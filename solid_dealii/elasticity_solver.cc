@@ -1,10 +1,10 @@
 #include "solid_dealii/elasticity_solver.h"
 
+#include "solid_dealii/distributed_system.h"
+
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 namespace fsci::solid
@@ -28,20 +28,12 @@ namespace fsci::solid
     this->temperature_dof_handler = &temperature_dof_handler;
     this->temperature             = &temperature;
 
-    displacement_dof_handler.distribute_dofs(fe);
-    owned_dofs = displacement_dof_handler.locally_owned_dofs();
-    DoFTools::extract_locally_relevant_dofs(displacement_dof_handler,
-                                            relevant_dofs);
-
-    // The sparsity pattern is built without constraints: the Dirichlet
-    // values may change in time, the couplings do not.
-    DynamicSparsityPattern sparsity(relevant_dofs);
-    DoFTools::make_sparsity_pattern(displacement_dof_handler, sparsity);
-    SparsityTools::distribute_sparsity_pattern(sparsity,
-                                               owned_dofs,
-                                               model.communicator,
-                                               relevant_dofs);
-    system_matrix.reinit(owned_dofs, owned_dofs, sparsity, model.communicator);
+    distribute_dofs_and_matrix(displacement_dof_handler,
+                               fe,
+                               model.communicator,
+                               owned_dofs,
+                               relevant_dofs,
+                               system_matrix);
     system_rhs.reinit(owned_dofs, model.communicator);
     external_forces.reinit(owned_dofs, model.communicator);
     owned_displacement.reinit(owned_dofs, model.communicator);
@@ -351,12 +343,12 @@ namespace fsci::solid
   ElasticitySolver<dim>::solve_linear_system()
   {
     iterations           = linear_solve(system_matrix,
-                                owned_displacement,
-                                system_rhs,
-                                constraints,
-                                model.parameters.linear_solver,
-                                fe.degree > 1,
-                                near_null_space);
+                              owned_displacement,
+                              system_rhs,
+                              constraints,
+                              model.parameters.linear_solver,
+                              fe.degree > 1,
+                              near_null_space);
     newton_iterations    = 1;
     ghosted_displacement = owned_displacement;
   }

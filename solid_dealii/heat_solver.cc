@@ -1,12 +1,11 @@
 #include "solid_dealii/heat_solver.h"
 
+#include "solid_dealii/distributed_system.h"
 #include "solid_dealii/linear_solver.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 namespace fsci::solid
@@ -26,18 +25,12 @@ namespace fsci::solid
   void
   HeatSolver<dim>::setup()
   {
-    temperature_dof_handler.distribute_dofs(fe);
-    owned_dofs = temperature_dof_handler.locally_owned_dofs();
-    DoFTools::extract_locally_relevant_dofs(temperature_dof_handler,
-                                            relevant_dofs);
-
-    DynamicSparsityPattern sparsity(relevant_dofs);
-    DoFTools::make_sparsity_pattern(temperature_dof_handler, sparsity);
-    SparsityTools::distribute_sparsity_pattern(sparsity,
-                                               owned_dofs,
-                                               model.communicator,
-                                               relevant_dofs);
-    system_matrix.reinit(owned_dofs, owned_dofs, sparsity, model.communicator);
+    distribute_dofs_and_matrix(temperature_dof_handler,
+                               fe,
+                               model.communicator,
+                               owned_dofs,
+                               relevant_dofs,
+                               system_matrix);
     system_rhs.reinit(owned_dofs, model.communicator);
     external_heat.reinit(owned_dofs, model.communicator);
     owned_temperature.reinit(owned_dofs, model.communicator);
@@ -240,12 +233,12 @@ namespace fsci::solid
   {
     // ML's default near null space, the constants, is the heat operator's.
     iterations          = linear_solve(system_matrix,
-                                owned_temperature,
-                                system_rhs,
-                                constraints,
-                                model.parameters.linear_solver,
-                                fe.degree > 1,
-                                NearNullSpace());
+                              owned_temperature,
+                              system_rhs,
+                              constraints,
+                              model.parameters.linear_solver,
+                              fe.degree > 1,
+                              NearNullSpace());
     ghosted_temperature = owned_temperature;
   }
 

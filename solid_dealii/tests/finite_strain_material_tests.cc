@@ -20,20 +20,28 @@ namespace
   constexpr double youngs_modulus = 2.1e11;
   constexpr double poisson_ratio  = 0.3;
 
+  // The upper-left dim × dim block of a 3 × 3 matrix.
+  template <int dim>
+  dealii::Tensor<2, dim>
+  leading_block(const double (&values)[3][3])
+  {
+    dealii::Tensor<2, dim> F;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = 0; j < dim; ++j)
+        F[i][j] = values[i][j];
+    return F;
+  }
+
   // A general deformation gradient: stretch, shear and a rotation part,
   // det F ≈ 1.16 in 3D and ≈ 1.08 in 2D (its upper-left block).
   template <int dim>
   dealii::Tensor<2, dim>
   general_deformation_gradient()
   {
-    const double           values[3][3] = {{1.2, 0.1, -0.05},
-                                           {0.03, 0.9, 0.2},
-                                           {-0.1, 0.15, 1.1}};
-    dealii::Tensor<2, dim> F;
-    for (unsigned int i = 0; i < dim; ++i)
-      for (unsigned int j = 0; j < dim; ++j)
-        F[i][j] = values[i][j];
-    return F;
+    const double values[3][3] = {{1.2, 0.1, -0.05},
+                                 {0.03, 0.9, 0.2},
+                                 {-0.1, 0.15, 1.1}};
+    return leading_block<dim>(values);
   }
 
   // A compressed, sheared state (det F < 1), where ln J < 0 changes the sign
@@ -42,14 +50,10 @@ namespace
   dealii::Tensor<2, dim>
   compressed_deformation_gradient()
   {
-    const double           values[3][3] = {{0.8, -0.2, 0.0},
-                                           {0.1, 0.85, 0.05},
-                                           {0.0, 0.1, 0.9}};
-    dealii::Tensor<2, dim> F;
-    for (unsigned int i = 0; i < dim; ++i)
-      for (unsigned int j = 0; j < dim; ++j)
-        F[i][j] = values[i][j];
-    return F;
+    const double values[3][3] = {{0.8, -0.2, 0.0},
+                                 {0.1, 0.85, 0.05},
+                                 {0.0, 0.1, 0.9}};
+    return leading_block<dim>(values);
   }
 
   template <int dim>
@@ -68,6 +72,20 @@ namespace
     return basis;
   }
 
+  // (f(F + h e_kL) − f(F − h e_kL)) / (2h): the central difference of f
+  // with respect to F_kL.
+  template <int dim, typename Function>
+  auto
+  central_difference(const Function               &f,
+                     const dealii::Tensor<2, dim> &F,
+                     const unsigned int            k,
+                     const unsigned int            L,
+                     const double                  h)
+  {
+    const dealii::Tensor<2, dim> perturbation = h * basis_tensor<dim>(k, L);
+    return (f(F + perturbation) - f(F - perturbation)) / (2. * h);
+  }
+
   // Largest |A_iJkL − (P(F + h e_kL) − P(F − h e_kL))_iJ / (2h)| over all
   // entries, relative to the largest |A_iJkL|. h = 1e-5 against F entries
   // of order 1: truncation ~1e-10, round-off ~1e-16 / 1e-5.
@@ -83,12 +101,14 @@ namespace
     for (unsigned int k = 0; k < dim; ++k)
       for (unsigned int L = 0; L < dim; ++L)
         {
-          const dealii::Tensor<2, dim> perturbation =
-            h * basis_tensor<dim>(k, L);
-          const dealii::Tensor<2, dim> difference =
-            (material.first_piola_kirchhoff_stress(F + perturbation) -
-             material.first_piola_kirchhoff_stress(F - perturbation)) /
-            (2. * h);
+          const dealii::Tensor<2, dim> difference = central_difference(
+            [&](const dealii::Tensor<2, dim> &G) {
+              return material.first_piola_kirchhoff_stress(G);
+            },
+            F,
+            k,
+            L,
+            h);
           for (unsigned int i = 0; i < dim; ++i)
             for (unsigned int J = 0; J < dim; ++J)
               {
@@ -116,12 +136,14 @@ namespace
     for (unsigned int k = 0; k < dim; ++k)
       for (unsigned int L = 0; L < dim; ++L)
         {
-          const dealii::Tensor<2, dim> perturbation =
-            h * basis_tensor<dim>(k, L);
-          const double difference =
-            (material.strain_energy_density(F + perturbation) -
-             material.strain_energy_density(F - perturbation)) /
-            (2. * h);
+          const double difference = central_difference(
+            [&](const dealii::Tensor<2, dim> &G) {
+              return material.strain_energy_density(G);
+            },
+            F,
+            k,
+            L,
+            h);
           largest_entry = std::max(largest_entry, std::abs(stress[k][L]));
           largest_difference =
             std::max(largest_difference, std::abs(stress[k][L] - difference));

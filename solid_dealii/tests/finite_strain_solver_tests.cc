@@ -27,13 +27,8 @@
 namespace
 {
   using namespace dealii;
+  using fsci::solid::testing::is_root;
   using fsci::solid::testing::parameters_from_text;
-
-  bool
-  is_root()
-  {
-    return Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  }
 
   /** The model, heat and the elasticity solver the laws ask for. */
   template <int dim>

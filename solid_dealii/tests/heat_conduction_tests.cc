@@ -14,13 +14,8 @@
 namespace
 {
   using namespace dealii;
+  using fsci::solid::testing::is_root;
   using fsci::solid::testing::parameters_from_text;
-
-  bool
-  is_root()
-  {
-    return Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  }
 
   /**
    * Unit square/cube, T = 0 on every face, k = 2, ρ = 3, ρ q = k dim π² T:

@@ -26,6 +26,23 @@ namespace
     return std::string(directory ? directory : "data") + "/" + name;
   }
 
+  /** The parameter text of the two-block gmsh mesh up to the Materials
+   * subsection's `Bodies`: the subsection is left open, so that the caller
+   * can add the bodies' materials before its `end`. */
+  std::string
+  two_blocks_mesh_and_bodies(const std::string &bodies)
+  {
+    return "subsection Mesh\n"
+           "  set Source = gmsh\n"
+           "  set Gmsh file = " +
+           test_data("two_blocks.msh") +
+           "\n"
+           "end\n"
+           "subsection Materials\n"
+           "  set Bodies = " +
+           bodies + "\n";
+  }
+
   /** The message of the InputError that `action` throws ("" if none). */
   std::string
   input_error_of(const std::function<void()> &action)
@@ -121,17 +138,9 @@ namespace
 
   TEST(ParameterFile, MisspelledBodyListsTheGmshBodies)
   {
-    const auto parameters =
-      parameters_from_text("misspelled_body.prm",
-                           "subsection Mesh\n"
-                           "  set Source = gmsh\n"
-                           "  set Gmsh file = " +
-                             test_data("two_blocks.msh") +
-                             "\n"
-                             "end\n"
-                             "subsection Materials\n"
-                             "  set Bodies = left_blok, right_block\n"
-                             "end\n");
+    const auto parameters = parameters_from_text(
+      "misspelled_body.prm",
+      two_blocks_mesh_and_bodies("left_blok, right_block") + "end\n");
     const std::string message = input_error_of(
       [&] { fsci::solid::SolidModel<2>(*parameters, MPI_COMM_WORLD); });
     expect_mentions(message, "'left_blok'");
@@ -140,17 +149,10 @@ namespace
 
   TEST(ParameterFile, BodyWithoutMaterialIsNamed)
   {
-    const auto        parameters = parameters_from_text("missing_body.prm",
-                                                 "subsection Mesh\n"
-                                                        "  set Source = gmsh\n"
-                                                        "  set Gmsh file = " +
-                                                   test_data("two_blocks.msh") +
-                                                   "\n"
-                                                          "end\n"
-                                                          "subsection Materials\n"
-                                                          "  set Bodies = left_block\n"
-                                                          "end\n");
-    const std::string message    = input_error_of(
+    const auto parameters =
+      parameters_from_text("missing_body.prm",
+                           two_blocks_mesh_and_bodies("left_block") + "end\n");
+    const std::string message = input_error_of(
       [&] { fsci::solid::SolidModel<2>(*parameters, MPI_COMM_WORLD); });
     expect_mentions(message, "'right_block'");
   }
@@ -223,14 +225,8 @@ namespace
     const double traction = 1e6, e_left = 1e9, e_right = 4e9;
     const auto   parameters =
       parameters_from_text("two_blocks.prm",
-                           "subsection Mesh\n"
-                           "  set Source = gmsh\n"
-                           "  set Gmsh file = " +
-                             test_data("two_blocks.msh") +
-                             "\n"
-                             "end\n"
-                             "subsection Materials\n"
-                             "  set Bodies = left_block, right_block\n"
+                           two_blocks_mesh_and_bodies(
+                             "left_block, right_block") +
                              "  subsection left_block\n"
                              "    set Young's modulus = 1e9\n"
                              "    set Poisson's ratio = 0\n"
