@@ -16,8 +16,8 @@ namespace fsci::coupler
     /** ... or when ||w∘(H(x)-x)|| <= abs. */
     double absolute_tolerance = 0;
     int    maximum_iterations = 50;
-    /** false: accept the step with a warning (Verdict::maximum_iterations
-     * is returned either way; the caller decides). */
+    /** false: accept the step with a warning (the verdict is
+     * maximum_iterations either way; ConvergenceCheck::stop_run tells). */
     bool stop_at_maximum_iterations = true;
     /** residual > factor * first residual of the step → diverged. */
     double divergence_factor = 1e6;
@@ -44,12 +44,19 @@ namespace fsci::coupler
     Verdict verdict;
     /** ||w∘(H(x)-x)|| (NaN if output is not finite). */
     double residual;
-    /** residual / ||w∘H(x)|| (residual itself if ||w∘H(x)|| = 0). */
+    /** residual / ||w∘H(x)|| (0 if both are 0, +inf if only the
+     * output's norm is). */
     double relative_residual;
     /** 1 for the first check of a step. */
     int iteration;
-    /** One plain line; empty for Verdict::iterate. */
+    /** One plain line; empty for Verdict::iterate and converged. */
     std::string reason;
+    /**
+     * The run must end: diverged, or maximum_iterations with
+     * stop_at_maximum_iterations. maximum_iterations without it: accept the
+     * step and warn with the reason.
+     */
+    bool stop_run = false;
   };
 
   class ConvergenceMonitor

@@ -118,10 +118,29 @@ namespace fsci::coupler
     virtual Message
     receive() = 0;
 
+    /**
+     * receive(), with expected_kind named as what was awaited in the text of
+     * a PartnerError. The message that arrives may still be of another kind
+     * (e.g. "error"): the caller checks.
+     */
+    Message
+    receive(const std::string &expected_kind);
+
     /** One line for logs: transport, directory or port, partner. */
     virtual std::string
     description() const = 0;
+
+  protected:
+    /** What receive() waits for, as its PartnerError names it. */
+    std::string awaited = "a message";
   };
+
+  /**
+   * The exit status of a process that the mpi_ports watchdog ended (a
+   * blocked MPI_Comm_accept/connect past its deadline); programs that stop
+   * on a PartnerError are meant to use it too.
+   */
+  constexpr int partner_lost_exit_status = 3;
 } // namespace fsci::coupler
 
 #endif
