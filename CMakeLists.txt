@@ -21,6 +21,8 @@ if(FSCI_BUILD_TESTS)
 endif()
 
 add_subdirectory(transfer_lib)
+# The exchange and the acceleration of the coupled Picard loop.
+add_subdirectory(coupler)
 # The OpenFOAM-free half of the fictitious-domain fvOptions (wmake builds the
 # library itself): its unit tests.
 if(FSCI_BUILD_TESTS)
@@ -28,4 +30,9 @@ if(FSCI_BUILD_TESTS)
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/solid_dealii/CMakeLists.txt)
   add_subdirectory(solid_dealii)
+endif()
+# The solid side of a coupled run (fsci-coupled-solid) needs both the coupler
+# and the deal.II solid.
+if(TARGET fsci_solid)
+  add_subdirectory(coupler/solid_driver)
 endif()
