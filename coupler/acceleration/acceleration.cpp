@@ -39,9 +39,10 @@ namespace fsci::coupler
     public:
       ConstantRelaxation(const AccelerationOptions &options,
                          std::vector<double>        weights)
-        : weights(std::move(weights))
-        , omega(options.initial_relaxation)
-      {}
+          : weights(std::move(weights))
+          , omega(options.initial_relaxation)
+      {
+      }
 
       std::vector<double>
       next(const std::vector<double> &input,
@@ -52,7 +53,8 @@ namespace fsci::coupler
 
       void
       accept_time_step() override
-      {}
+      {
+      }
 
       double
       relaxation() const override
@@ -83,10 +85,11 @@ namespace fsci::coupler
     public:
       AitkenRelaxation(const AccelerationOptions &options,
                        std::vector<double>        weights)
-        : weights(std::move(weights))
-        , initial_omega(options.initial_relaxation)
-        , maximum_omega(options.maximum_relaxation)
-      {}
+          : weights(std::move(weights))
+          , initial_omega(options.initial_relaxation)
+          , maximum_omega(options.maximum_relaxation)
+      {
+      }
 
       std::vector<double>
       next(const std::vector<double> &input,
@@ -107,8 +110,8 @@ namespace fsci::coupler
                       change_squared;
             if (!std::isfinite(omega))
               omega = initial_omega;
-            omega = std::copysign(std::min(std::abs(omega), maximum_omega),
-                                  omega);
+            omega =
+              std::copysign(std::min(std::abs(omega), maximum_omega), omega);
           }
         previous_residual = std::move(residual);
         return relaxed(input, previous_residual, omega);
@@ -159,12 +162,13 @@ namespace fsci::coupler
     public:
       InterfaceQuasiNewton(const AccelerationOptions &options,
                            std::vector<double>        weights)
-        : weights(std::move(weights))
-        , initial_omega(options.initial_relaxation)
-        , reused_time_steps(options.reused_time_steps)
-        , maximum_columns(static_cast<std::size_t>(options.maximum_columns))
-        , filter_tolerance(options.filter_tolerance)
-      {}
+          : weights(std::move(weights))
+          , initial_omega(options.initial_relaxation)
+          , reused_time_steps(options.reused_time_steps)
+          , maximum_columns(static_cast<std::size_t>(options.maximum_columns))
+          , filter_tolerance(options.filter_tolerance)
+      {
+      }
 
       std::vector<double>
       next(const std::vector<double> &input,
@@ -186,7 +190,7 @@ namespace fsci::coupler
         omega = std::numeric_limits<double>::quiet_NaN();
 
         // α = −R⁻¹ Qᵀ (w∘r_k) by back substitution.
-        const std::size_t   m = store.size();
+        const std::size_t   m                 = store.size();
         std::vector<double> weighted_residual = weights.weighted(residual);
         std::vector<double> alpha(m);
         for (std::size_t j = 0; j < m; ++j)
@@ -344,9 +348,7 @@ namespace fsci::coupler
     if (options.maximum_columns < 1)
       reject("maximum_columns", options.maximum_columns, "must be 1 or more");
     if (!(options.filter_tolerance >= 0 && options.filter_tolerance < 1))
-      reject("filter_tolerance",
-             options.filter_tolerance,
-             "must be in [0, 1)");
+      reject("filter_tolerance", options.filter_tolerance, "must be in [0, 1)");
   }
 
   std::unique_ptr<Acceleration>

@@ -65,8 +65,8 @@ namespace fsci::coupler
 
   ConvergenceMonitor::ConvergenceMonitor(ConvergenceOptions  options,
                                          std::vector<double> weights)
-    : settings(std::move(options))
-    , weights(std::move(weights))
+      : settings(std::move(options))
+      , weights(std::move(weights))
   {
     validate(settings);
     WeightedVectors::check_weights(this->weights);
@@ -95,7 +95,7 @@ namespace fsci::coupler
     result.residual          = algebra.norm(difference);
     const double output_norm = algebra.norm(output);
     result.relative_residual =
-      output_norm > 0 ? result.residual / output_norm :
+      output_norm > 0      ? result.residual / output_norm :
       result.residual == 0 ? 0 :
                              std::numeric_limits<double>::infinity();
     if (result.iteration == 1)
@@ -112,8 +112,7 @@ namespace fsci::coupler
         result.verdict = Verdict::diverged;
         reason << "residual " << result.residual << " at iteration "
                << result.iteration << " exceeds " << settings.divergence_factor
-               << " times the step's first residual "
-               << first_residual_of_step;
+               << " times the step's first residual " << first_residual_of_step;
         result.stop_run = true;
       }
     else if (result.iteration >= settings.maximum_iterations)

@@ -36,8 +36,7 @@ namespace fsci::coupler
   };
 
   /** "iterate" | "converged" | "maximum_iterations" | "diverged". */
-  std::string
-  to_string(Verdict);
+  std::string to_string(Verdict);
 
   struct ConvergenceCheck
   {

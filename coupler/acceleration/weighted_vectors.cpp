@@ -7,7 +7,7 @@
 namespace fsci::coupler
 {
   WeightedVectors::WeightedVectors(std::vector<double> weights)
-    : weights(std::move(weights))
+      : weights(std::move(weights))
   {
     check_weights(this->weights);
   }
@@ -39,8 +39,7 @@ namespace fsci::coupler
       throw std::invalid_argument(
         "coupler: interface vectors of " + std::to_string(input.size()) +
         " (input) and " + std::to_string(output.size()) +
-        " (output) entries for " + std::to_string(weights.size()) +
-        " weights");
+        " (output) entries for " + std::to_string(weights.size()) + " weights");
     std::vector<double> difference(input.size());
     for (std::size_t i = 0; i < input.size(); ++i)
       difference[i] = output[i] - input[i];

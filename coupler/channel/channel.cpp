@@ -2,18 +2,17 @@
 
 #include "coupler/channel/channel_internals.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <signal.h>
-#include <unistd.h>
-
 #include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <fstream>
 #include <random>
+#include <signal.h>
 #include <sstream>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 
 namespace fsci::coupler
 {
@@ -45,8 +44,8 @@ namespace fsci::coupler
   bool
   operator==(const Message &a, const Message &b)
   {
-    return a.kind == b.kind && a.step == b.step &&
-           a.iteration == b.iteration && same_arrays(a.reals, b.reals) &&
+    return a.kind == b.kind && a.step == b.step && a.iteration == b.iteration &&
+           same_arrays(a.reals, b.reals) &&
            same_arrays(a.integers, b.integers) && a.texts == b.texts;
   }
 
@@ -147,8 +146,8 @@ namespace fsci::coupler::internal
     char state    = '?';
     read_process_status(identity.pid, state, identity.start_ticks);
     std::random_device entropy;
-    const auto         now = static_cast<std::uint64_t>(
-      Clock::now().time_since_epoch().count());
+    const auto         now =
+      static_cast<std::uint64_t>(Clock::now().time_since_epoch().count());
     identity.session =
       ((static_cast<std::uint64_t>(entropy()) << 32) ^ entropy()) ^ now ^
       (static_cast<std::uint64_t>(identity.pid) << 40);
@@ -196,11 +195,11 @@ namespace fsci::coupler::internal
   std::string
   format_identity(const ProcessIdentity &process, const KeyValues &extra)
   {
-    KeyValues values       = extra;
-    values["pid"]          = std::to_string(process.pid);
-    values["host"]         = process.host;
-    values["start_ticks"]  = std::to_string(process.start_ticks);
-    values["session"]      = std::to_string(process.session);
+    KeyValues values      = extra;
+    values["pid"]         = std::to_string(process.pid);
+    values["host"]        = process.host;
+    values["start_ticks"] = std::to_string(process.start_ticks);
+    values["session"]     = std::to_string(process.session);
     return format_key_values(values);
   }
 
@@ -239,7 +238,8 @@ namespace fsci::coupler::internal
     std::size_t done = 0;
     while (done < content.size())
       {
-        const auto n = ::read(file, content.data() + done, content.size() - done);
+        const auto n =
+          ::read(file, content.data() + done, content.size() - done);
         if (n < 0 && errno == EINTR)
           continue;
         if (n <= 0)
@@ -297,8 +297,7 @@ namespace fsci::coupler::internal
     std::filesystem::rename(temporary, path, error);
     if (error)
       throw std::runtime_error("coupler: cannot rename " + temporary.string() +
-                               " to " + path.string() + ": " +
-                               error.message());
+                               " to " + path.string() + ": " + error.message());
   }
 
   void

@@ -17,12 +17,13 @@ namespace fsci::coupler
   /** One message between the programs: a kind, where in the run, and data. */
   struct Message
   {
-    /** A short word: "mesh", "ready", "state", "reaction", "end", "error", ... */
+    /** A short word: "mesh", "ready", "state", "reaction", "end", "error", ...
+     */
     std::string kind;
     /** Time step number (0 = handshake). */
     std::int64_t step = 0;
     /** Picard iteration within the step. */
-    std::int32_t iteration = 0;
+    std::int32_t                                     iteration = 0;
     std::map<std::string, std::vector<double>>       reals;
     std::map<std::string, std::vector<std::int64_t>> integers;
     /** Small strings ("reason", names). */
@@ -86,8 +87,7 @@ namespace fsci::coupler
   Transport
   transport_from_string(const std::string &);
   /** The inverse of transport_from_string. */
-  std::string
-  to_string(Transport);
+  std::string to_string(Transport);
 
   class Channel
   {

@@ -21,8 +21,8 @@ namespace fsci::coupler::internal
   /** A process as its partner sees it: enough to tell whether it is alive. */
   struct ProcessIdentity
   {
-    long          pid = 0;
-    std::string   host;
+    long        pid = 0;
+    std::string host;
     /** Start time in clock ticks since boot (/proc/<pid>/stat): guards
      * against a pid reused by another process. */
     std::uint64_t start_ticks = 0;
@@ -58,7 +58,8 @@ namespace fsci::coupler::internal
 
   /** The file's content, or false if it does not exist (yet). */
   bool
-  read_file_if_present(const std::filesystem::path &, std::vector<char> &content);
+  read_file_if_present(const std::filesystem::path &,
+                       std::vector<char> &content);
   bool
   read_file_if_present(const std::filesystem::path &, std::string &content);
 

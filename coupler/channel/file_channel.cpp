@@ -34,8 +34,8 @@ namespace fsci::coupler::internal
     {
     public:
       FileChannel(const ChannelOptions &options, const Role role)
-        : self(this_process())
-        , role(role)
+          : self(this_process())
+          , role(role)
       {
         state.options = options;
         std::error_code error;
@@ -65,13 +65,12 @@ namespace fsci::coupler::internal
       receive() override
       {
         const auto sequence = received_messages + 1;
-        const auto path     = message_path(state.options.partner,
-                                       state.options.name,
-                                       sequence);
+        const auto path =
+          message_path(state.options.partner, state.options.name, sequence);
         const auto start    = Clock::now();
         const auto deadline = deadline_after(state.options.timeout_seconds);
         auto       next_liveness_check = start + liveness_interval;
-        Backoff           backoff;
+        Backoff    backoff;
         std::vector<char> content;
         while (!read_file_if_present(path, content))
           {
@@ -92,18 +91,16 @@ namespace fsci::coupler::internal
                   }
               }
             if (now >= deadline)
-              throw PartnerError(
-                state.partner_error_text("sent nothing for " +
-                                           format_seconds(
-                                             state.options.timeout_seconds),
-                                         awaited,
-                                         description()));
+              throw PartnerError(state.partner_error_text(
+                "sent nothing for " +
+                  format_seconds(state.options.timeout_seconds),
+                awaited,
+                description()));
             backoff.pause();
           }
 
         codec::Envelope envelope;
-        const Message   message =
-          codec::decode(content, envelope, path.string());
+        const Message message = codec::decode(content, envelope, path.string());
         if (envelope.session != partner.session ||
             envelope.sequence != sequence)
           throw PartnerError(state.partner_error_text(
@@ -145,8 +142,8 @@ namespace fsci::coupler::internal
                    const std::uint64_t sequence) const
       {
         std::ostringstream name;
-        name << from << "-to-" << to << "." << std::setw(8)
-             << std::setfill('0') << sequence << ".msg";
+        name << from << "-to-" << to << "." << std::setw(8) << std::setfill('0')
+             << sequence << ".msg";
         return directory() / name.str();
       }
 
@@ -171,7 +168,8 @@ namespace fsci::coupler::internal
       connect_timed_out() const
       {
         throw PartnerError(state.partner_error_text(
-          "did not come within " + format_seconds(state.options.timeout_seconds),
+          "did not come within " +
+            format_seconds(state.options.timeout_seconds),
           "connect",
           description()));
       }
@@ -179,8 +177,7 @@ namespace fsci::coupler::internal
       void
       accept()
       {
-        const auto deadline =
-          deadline_after(state.options.timeout_seconds);
+        const auto deadline = deadline_after(state.options.timeout_seconds);
         std::error_code ignored;
         fs::remove(pid_path(state.options.partner), ignored);
         // A stale pid file of our own must not answer the partner.
@@ -226,9 +223,8 @@ namespace fsci::coupler::internal
       void
       connect()
       {
-        const auto deadline =
-          deadline_after(state.options.timeout_seconds);
-        const std::string my_session = std::to_string(self.session);
+        const auto deadline = deadline_after(state.options.timeout_seconds);
+        const std::string my_session        = std::to_string(self.session);
         auto              next_announcement = Clock::now();
         Backoff           backoff;
         std::string       content;

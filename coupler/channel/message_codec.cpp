@@ -7,17 +7,18 @@ namespace fsci::coupler::codec
 {
   namespace
   {
-    constexpr char          magic[8]       = {'F', 'S', 'C', 'I', 'M', 'S', 'G', '\0'};
-    constexpr char          trailer[4]     = {'E', 'N', 'D', 'M'};
+    constexpr char magic[8]   = {'F', 'S', 'C', 'I', 'M', 'S', 'G', '\0'};
+    constexpr char trailer[4] = {'E', 'N', 'D', 'M'};
     constexpr std::uint32_t byte_order_mark = 0x01020304u;
-    constexpr std::size_t   header_bytes   = 8 + 4 + 4 + 8 + 8 + 8 + 4 + 4 + 8;
+    constexpr std::size_t   header_bytes    = 8 + 4 + 4 + 8 + 8 + 8 + 4 + 4 + 8;
 
     class Writer
     {
     public:
       explicit Writer(std::vector<char> &bytes)
-        : bytes(bytes)
-      {}
+          : bytes(bytes)
+      {
+      }
 
       void
       raw(const void *data, const std::size_t size)
@@ -56,9 +57,10 @@ namespace fsci::coupler::codec
     {
     public:
       Reader(const std::vector<char> &bytes, const std::string &source)
-        : bytes(bytes)
-        , source(source)
-      {}
+          : bytes(bytes)
+          , source(source)
+      {
+      }
 
       void
       raw(void *data, const std::size_t size)
@@ -131,8 +133,8 @@ namespace fsci::coupler::codec
     std::size_t
     encoded_size(const Message &message)
     {
-      std::size_t size = header_bytes + 8 + message.kind.size() + 3 * 8 +
-                         sizeof(trailer);
+      std::size_t size =
+        header_bytes + 8 + message.kind.size() + 3 * 8 + sizeof(trailer);
       for (const auto &[name, values] : message.reals)
         size += 16 + name.size() + values.size() * sizeof(double);
       for (const auto &[name, values] : message.integers)
@@ -218,8 +220,8 @@ namespace fsci::coupler::codec
     message.kind = reader.text();
     for (auto n = reader.value<std::uint64_t>(); n > 0; --n)
       {
-        std::string name     = reader.text();
-        message.reals[name]  = reader.array<double>();
+        std::string name    = reader.text();
+        message.reals[name] = reader.array<double>();
       }
     for (auto n = reader.value<std::uint64_t>(); n > 0; --n)
       {

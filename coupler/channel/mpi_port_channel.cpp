@@ -26,11 +26,10 @@
 #include "coupler/channel/channel_internals.hpp"
 #include "coupler/channel/message_codec.hpp"
 
-#include <mpi.h>
-
 #include <algorithm>
 #include <condition_variable>
 #include <cstdio>
+#include <mpi.h>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -41,9 +40,9 @@ namespace fsci::coupler::internal
   {
     namespace fs = std::filesystem;
 
-    constexpr int         size_tag         = 1;
-    constexpr int         payload_tag      = 2;
-    constexpr std::size_t max_chunk_bytes  = std::size_t(1) << 20;
+    constexpr int         size_tag          = 1;
+    constexpr int         payload_tag       = 2;
+    constexpr std::size_t max_chunk_bytes   = std::size_t(1) << 20;
     constexpr auto        liveness_interval = std::chrono::milliseconds(100);
 
     std::string
@@ -72,16 +71,17 @@ namespace fsci::coupler::internal
     {
     public:
       Watchdog(const Clock::time_point deadline, std::string message)
-        : watcher([this, deadline, message = std::move(message)]() {
-          std::unique_lock<std::mutex> lock(mutex);
-          if (!stopped.wait_until(lock, deadline, [this]() { return done; }))
-            {
-              std::fprintf(stderr, "%s\n", message.c_str());
-              std::fflush(stderr);
-              std::_Exit(partner_lost_exit_status);
-            }
-        })
-      {}
+          : watcher([this, deadline, message = std::move(message)]() {
+            std::unique_lock<std::mutex> lock(mutex);
+            if (!stopped.wait_until(lock, deadline, [this]() { return done; }))
+              {
+                std::fprintf(stderr, "%s\n", message.c_str());
+                std::fflush(stderr);
+                std::_Exit(partner_lost_exit_status);
+              }
+          })
+      {
+      }
 
       ~Watchdog()
       {
@@ -124,10 +124,10 @@ namespace fsci::coupler::internal
     {
     public:
       MpiPortChannel(const ChannelOptions &options, const Role role)
-        : self(this_process())
-        , role(role)
+          : self(this_process())
+          , role(role)
       {
-        state.options = options;
+        state.options   = options;
         int initialized = 0;
         MPI_Initialized(&initialized);
         if (!initialized)
@@ -168,8 +168,9 @@ namespace fsci::coupler::internal
         check_not_broken();
         const auto deadline = this->deadline();
         const auto taken    = "'" + message.kind + "' to be taken";
-        outgoing_bytes = codec::encode(message, {self.session, ++sent_messages});
-        outgoing_size  = outgoing_bytes.size();
+        outgoing_bytes =
+          codec::encode(message, {self.session, ++sent_messages});
+        outgoing_size = outgoing_bytes.size();
         std::vector<MPI_Request> requests(1);
         check(MPI_Isend(&outgoing_size,
                         1,
@@ -200,7 +201,7 @@ namespace fsci::coupler::internal
       receive() override
       {
         check_not_broken();
-        const auto deadline = this->deadline();
+        const auto               deadline = this->deadline();
         std::vector<MPI_Request> requests(1);
         check(MPI_Irecv(&incoming_size,
                         1,
@@ -232,18 +233,17 @@ namespace fsci::coupler::internal
 
         codec::Envelope envelope;
         const auto      sequence = received_messages + 1;
-        const Message   message  = codec::decode(
-          incoming_bytes,
-          envelope,
-          "message " + std::to_string(sequence) + " from " +
-            state.options.partner);
+        const Message   message =
+          codec::decode(incoming_bytes,
+                        envelope,
+                        "message " + std::to_string(sequence) + " from " +
+                          state.options.partner);
         if (envelope.session != partner.session ||
             envelope.sequence != sequence)
           fail("sent message " + std::to_string(envelope.sequence) +
                  " of session " + std::to_string(envelope.session) +
-                 " where message " + std::to_string(sequence) +
-                 " of session " + std::to_string(partner.session) +
-                 " was due",
+                 " where message " + std::to_string(sequence) + " of session " +
+                 std::to_string(partner.session) + " was due",
                awaited);
         ++received_messages;
         state.note_received(message);
@@ -298,8 +298,9 @@ namespace fsci::coupler::internal
       check_not_broken()
       {
         if (broken)
-          throw PartnerError(state.partner_error_text(
-            "was lost earlier", awaited, description()));
+          throw PartnerError(state.partner_error_text("was lost earlier",
+                                                      awaited,
+                                                      description()));
       }
 
       // Polls the requests to completion; completed ones become
@@ -359,9 +360,9 @@ namespace fsci::coupler::internal
       // stale file of an earlier run from it.
       template <typename IsCurrent>
       KeyValues
-      wait_for_file(const fs::path          &path,
-                    const Clock::time_point  deadline,
-                    const IsCurrent         &is_current)
+      wait_for_file(const fs::path         &path,
+                    const Clock::time_point deadline,
+                    const IsCurrent        &is_current)
       {
         Backoff     backoff;
         std::string content;
@@ -386,9 +387,9 @@ namespace fsci::coupler::internal
       void
       accept()
       {
-        const auto deadline = this->deadline();
+        const auto deadline                = this->deadline();
         char       port[MPI_MAX_PORT_NAME] = {};
-        const int  opened = MPI_Open_port(MPI_INFO_NULL, port);
+        const int  opened                  = MPI_Open_port(MPI_INFO_NULL, port);
         if (opened != MPI_SUCCESS)
           throw PartnerError(state.partner_error_text(
             "cannot be waited for: MPI_Open_port failed (" +
@@ -423,20 +424,20 @@ namespace fsci::coupler::internal
           }
         partner = parse_identity(claim);
         {
-          Watchdog watchdog(
-            deadline,
-            state.partner_error_text("answered but did not connect within " +
-                                       format_seconds(
-                                         state.options.timeout_seconds),
-                                     "connect",
-                                     description()));
+          Watchdog  watchdog(deadline,
+                            state.partner_error_text(
+                              "answered but did not connect within " +
+                                format_seconds(state.options.timeout_seconds),
+                              "connect",
+                              description()));
           const int accepted = MPI_Comm_accept(
             port, MPI_INFO_NULL, 0, MPI_COMM_SELF, &intercommunicator);
           if (accepted != MPI_SUCCESS)
-            throw PartnerError(state.partner_error_text(
-              "could not be accepted (" + mpi_error_text(accepted) + ")",
-              "connect",
-              description()));
+            throw PartnerError(
+              state.partner_error_text("could not be accepted (" +
+                                         mpi_error_text(accepted) + ")",
+                                       "connect",
+                                       description()));
         }
         MPI_Close_port(port);
         // The handshake files are of no use any more; a stale port file
@@ -448,19 +449,21 @@ namespace fsci::coupler::internal
       void
       connect()
       {
-        const auto deadline   = this->deadline();
-        const auto port_values = wait_for_file(
-          port_path(state.options.partner),
-          deadline,
-          [](const KeyValues &values) {
-            // A port file whose writer has exited is of an earlier run.
-            return values.count("port") != 0 &&
-                   !is_gone(parse_identity(values));
-          });
+        const auto deadline = this->deadline();
+        const auto port_values =
+          wait_for_file(port_path(state.options.partner),
+                        deadline,
+                        [](const KeyValues &values) {
+                          // A port file whose writer has exited is of an
+                          // earlier run.
+                          return values.count("port") != 0 &&
+                                 !is_gone(parse_identity(values));
+                        });
         partner   = parse_identity(port_values);
         port_name = port_values.at("port");
-        const auto claim = format_identity(
-          self, {{"port_session", std::to_string(partner.session)}});
+        const auto claim =
+          format_identity(self,
+                          {{"port_session", std::to_string(partner.session)}});
         write_file_atomically(claim_path(state.options.name),
                               claim.data(),
                               claim.size());
@@ -476,26 +479,27 @@ namespace fsci::coupler::internal
                                                MPI_COMM_SELF,
                                                &intercommunicator);
         if (connected != MPI_SUCCESS)
-          throw PartnerError(state.partner_error_text(
-            "could not be reached at port " + port_name + " (" +
-              mpi_error_text(connected) + ")",
-            "connect",
-            description()));
+          throw PartnerError(
+            state.partner_error_text("could not be reached at port " +
+                                       port_name + " (" +
+                                       mpi_error_text(connected) + ")",
+                                     "connect",
+                                     description()));
       }
 
-      ChannelState                             state;
-      ProcessIdentity                          self;
-      ProcessIdentity                          partner;
-      Role                                     role;
-      std::string                              port_name;
-      MPI_Comm                                 intercommunicator = MPI_COMM_NULL;
-      bool                                     broken            = false;
-      std::uint64_t                            sent_messages     = 0;
-      std::uint64_t                            received_messages = 0;
-      std::uint64_t                            outgoing_size = 0;
-      std::vector<char>                        outgoing_bytes;
-      std::uint64_t                            incoming_size = 0;
-      std::vector<char>                        incoming_bytes;
+      ChannelState      state;
+      ProcessIdentity   self;
+      ProcessIdentity   partner;
+      Role              role;
+      std::string       port_name;
+      MPI_Comm          intercommunicator = MPI_COMM_NULL;
+      bool              broken            = false;
+      std::uint64_t     sent_messages     = 0;
+      std::uint64_t     received_messages = 0;
+      std::uint64_t     outgoing_size     = 0;
+      std::vector<char> outgoing_bytes;
+      std::uint64_t     incoming_size = 0;
+      std::vector<char> incoming_bytes;
     };
   } // namespace
 

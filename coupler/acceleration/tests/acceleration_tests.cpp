@@ -1,10 +1,8 @@
 #include "coupler/acceleration/acceleration.hpp"
-
 #include "coupler/acceleration/tests/linear_maps.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <stdexcept>
 
 using namespace fsci::coupler;
@@ -62,8 +60,8 @@ TEST(ConstantRelaxation, ErrorShrinksByTheClosedFormFactorOnAScalarMap)
     for (const double omega : {0.3, 0.7, 1.0})
       {
         const LinearMap map = symmetric_map({lambda}, {2.0});
-        auto acceleration   = Acceleration::create(scheme("constant", omega),
-                                                 unit_weights(1));
+        auto            acceleration =
+          Acceleration::create(scheme("constant", omega), unit_weights(1));
         std::vector<double> x      = {-1.0};
         const double        factor = std::abs(1 - omega * (1 - lambda));
         for (int k = 0; k < 5; ++k)
@@ -86,7 +84,7 @@ TEST(ConstantRelaxation, AsymptoticRateIsTheLargestFactorOfTheSpectrum)
   for (const double lambda : eigenvalues)
     expected = std::max(expected, std::abs(1 - omega * (1 - lambda)));
   const LinearMap map = symmetric_map(eigenvalues, six_entries);
-  auto acceleration =
+  auto            acceleration =
     Acceleration::create(scheme("constant", omega), unit_weights(6));
   std::vector<double> x(6, 0.0);
   double              rate = 0;
@@ -103,9 +101,9 @@ TEST(ConstantRelaxation, AsymptoticRateIsTheLargestFactorOfTheSpectrum)
 TEST(AitkenRelaxation, ScalarLinearMapIsSolvedBySecondUpdate)
 {
   // ω_1 = −ω_0 r_0 / (r_1 − r_0) = 1 / (1 − λ), the exact step.
-  const double    lambda = 0.5;
-  const LinearMap map    = symmetric_map({lambda}, {3.0});
-  auto            options = scheme("aitken", 0.5);
+  const double    lambda     = 0.5;
+  const LinearMap map        = symmetric_map({lambda}, {3.0});
+  auto            options    = scheme("aitken", 0.5);
   options.maximum_relaxation = 5;
   auto acceleration          = Acceleration::create(options, unit_weights(1));
   std::vector<double> x      = {0.0};
@@ -118,8 +116,8 @@ TEST(AitkenRelaxation, ScalarLinearMapIsSolvedBySecondUpdate)
 
 TEST(AitkenRelaxation, RelaxationIsClampedAndRestartsEachStep)
 {
-  const LinearMap map     = symmetric_map({0.5}, {3.0});
-  auto            options = scheme("aitken", 0.5);
+  const LinearMap map        = symmetric_map({0.5}, {3.0});
+  auto            options    = scheme("aitken", 0.5);
   options.maximum_relaxation = 1.5; // the exact step 2 would exceed it
   auto acceleration          = Acceleration::create(options, unit_weights(1));
   std::vector<double> x      = {0.0};
@@ -136,12 +134,13 @@ TEST(AitkenRelaxation, ConvergesInFewerIterationsThanConstantRelaxation)
   const LinearMap map =
     symmetric_map({-0.7, 0.2, 0.6, 0.9, 0.95, 0.3}, six_entries);
   std::vector<double> x_constant(6, 0.0), x_aitken(6, 0.0);
-  auto constant = Acceleration::create(scheme("constant", 0.5), unit_weights(6));
+  auto                constant =
+    Acceleration::create(scheme("constant", 0.5), unit_weights(6));
   // Room for Aitken's ω to grow past 1, toward 1 / (1 − λ) of the slowest
   // eigenvalues.
   auto aitken_options               = scheme("aitken", 0.5);
   aitken_options.maximum_relaxation = 20;
-  auto aitken = Acceleration::create(aitken_options, unit_weights(6));
+  auto      aitken = Acceleration::create(aitken_options, unit_weights(6));
   const int constant_calls =
     calls_to_converge(*constant, map, x_constant, 1e-8, 5000);
   const int aitken_calls = calls_to_converge(*aitken, map, x_aitken, 1e-8);
@@ -233,10 +232,10 @@ TEST(InterfaceQuasiNewton, ReusedColumnsShortenTheNextTimeStep)
 
 TEST(InterfaceQuasiNewton, ColumnsOfStepsBeyondTheReuseWindowAreDropped)
 {
-  const LinearMap map     = symmetric_map({0.5, 0.2, -0.3}, {1.0, 2.0, 3.0});
-  auto            options = scheme("iqn-ils", 0.5);
+  const LinearMap map       = symmetric_map({0.5, 0.2, -0.3}, {1.0, 2.0, 3.0});
+  auto            options   = scheme("iqn-ils", 0.5);
   options.reused_time_steps = 1;
-  auto acceleration = Acceleration::create(options, unit_weights(3));
+  auto acceleration         = Acceleration::create(options, unit_weights(3));
   std::vector<double> x(3, 0.0);
   // Step 1: two updates leave one column.
   x = acceleration->next(x, map(x));
@@ -266,7 +265,7 @@ TEST(InterfaceQuasiNewton, DependentColumnsAreFilteredAndItStillConverges)
     {
       auto options             = scheme("iqn-ils", 0.5);
       options.filter_tolerance = tolerance;
-      auto acceleration = Acceleration::create(options, unit_weights(2));
+      auto acceleration        = Acceleration::create(options, unit_weights(2));
       std::vector<double> x;
       for (const auto &input : collinear)
         x = acceleration->next(input, map(input));
@@ -292,7 +291,7 @@ TEST(InterfaceQuasiNewton, MaximumColumnsKeepsTheNewest)
     nonsymmetric_map({0.5, -1.4, 1.8, 0.9, 0.2, -0.5}, six_entries);
   auto options            = scheme("iqn-ils", 0.3);
   options.maximum_columns = 3;
-  auto acceleration = Acceleration::create(options, unit_weights(6));
+  auto acceleration       = Acceleration::create(options, unit_weights(6));
   std::vector<double> x(6, 0.0);
   for (int k = 0; k < 6; ++k)
     {
@@ -307,8 +306,8 @@ TEST(Acceleration, WeightsChangeTheLeastSquaresProblem)
   // entries contract at different rates, weighting one entry up pulls ω
   // toward its own optimal 1 / (1 − λ).
   const LinearMap split{2, {0.5, 0.0, 0.0, -1.0}, {0.0, 0.0}, {0.0, 0.0}};
-  auto            options = scheme("aitken", 0.5);
-  options.maximum_relaxation = 10;
+  auto            options      = scheme("aitken", 0.5);
+  options.maximum_relaxation   = 10;
   const std::vector<double> x0 = {1.0, 1.0};
   double                    omega[2];
   int                       index = 0;
@@ -341,11 +340,11 @@ TEST(Acceleration, BadOptionsAndWeightsAreRejectedNamingTheKey)
   const auto contains = [](const std::string &text, const std::string &word) {
     return text.find(word) != std::string::npos;
   };
-  auto options   = scheme("quasi-newton");
+  auto options = scheme("quasi-newton");
   EXPECT_TRUE(contains(message_of(options, {1.0}), "scheme"));
-  options        = scheme("constant", 0.0);
+  options = scheme("constant", 0.0);
   EXPECT_TRUE(contains(message_of(options, {1.0}), "initial_relaxation"));
-  options        = scheme("aitken", 2.0);
+  options = scheme("aitken", 2.0);
   EXPECT_TRUE(contains(message_of(options, {1.0}), "maximum_relaxation"));
   options                   = scheme("iqn-ils");
   options.reused_time_steps = -1;

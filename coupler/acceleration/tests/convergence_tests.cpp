@@ -1,11 +1,9 @@
-#include "coupler/acceleration/convergence.hpp"
-
 #include "coupler/acceleration/acceleration.hpp"
+#include "coupler/acceleration/convergence.hpp"
 #include "coupler/acceleration/tests/linear_maps.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <stdexcept>
 
@@ -51,13 +49,14 @@ TEST(ConvergenceMonitor, RelativeAndAbsoluteTolerances)
 TEST(ConvergenceMonitor, NonFiniteOutputIsDivergenceNamingTheEntry)
 {
   ConvergenceMonitor monitor(ConvergenceOptions{}, {1.0, 1.0, 1.0});
-  const auto nan_check =
+  const auto         nan_check =
     monitor.check({0.0, 0.0, 0.0}, {1.0, std::nan(""), 2.0});
   EXPECT_EQ(nan_check.verdict, Verdict::diverged);
   EXPECT_EQ(nan_check.reason, "non-finite value in entry 1");
   EXPECT_TRUE(nan_check.stop_run);
-  const auto inf_check = monitor.check(
-    {0.0, 0.0, 0.0}, {1.0, 2.0, -std::numeric_limits<double>::infinity()});
+  const auto inf_check =
+    monitor.check({0.0, 0.0, 0.0},
+                  {1.0, 2.0, -std::numeric_limits<double>::infinity()});
   EXPECT_EQ(inf_check.verdict, Verdict::diverged);
   EXPECT_EQ(inf_check.reason, "non-finite value in entry 2");
 }
@@ -66,12 +65,12 @@ TEST(ConvergenceMonitor, DivergentMapIsReportedWhenTheResidualGrowsByTheFactor)
 {
   // H(x) = 2x + 1 under ω = 1: r_k = 2^(k−1) r_1, so the residual first
   // exceeds 1e6 times the first at 2^20: iteration 21.
-  const LinearMap map = symmetric_map({2.0}, {-1.0});
+  const LinearMap     map = symmetric_map({2.0}, {-1.0});
   AccelerationOptions relaxation;
-  relaxation.scheme             = "constant";
-  relaxation.initial_relaxation = 1.0;
-  auto               acceleration = Acceleration::create(relaxation, {1.0});
-  ConvergenceMonitor monitor(ConvergenceOptions{}, {1.0});
+  relaxation.scheme                = "constant";
+  relaxation.initial_relaxation    = 1.0;
+  auto                acceleration = Acceleration::create(relaxation, {1.0});
+  ConvergenceMonitor  monitor(ConvergenceOptions{}, {1.0});
   std::vector<double> x = {0.0};
   ConvergenceCheck    check;
   do
@@ -131,8 +130,8 @@ TEST(ConvergenceMonitor, BadOptionsAreRejectedNamingTheKey)
   EXPECT_EQ(message_of(options), "accepted");
   options.maximum_iterations = 0;
   EXPECT_NE(message_of(options).find("maximum_iterations"), std::string::npos);
-  options                    = ConvergenceOptions{};
-  options.divergence_factor  = 1;
+  options                   = ConvergenceOptions{};
+  options.divergence_factor = 1;
   EXPECT_NE(message_of(options).find("divergence_factor"), std::string::npos);
   options                    = ConvergenceOptions{};
   options.relative_tolerance = -1;

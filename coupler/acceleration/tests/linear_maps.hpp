@@ -84,7 +84,8 @@ namespace fsci::coupler::test_support
       {
         map.a[i * n + i] = eigenvalues[i];
         for (std::size_t j = 0; j < i; ++j)
-          map.a[i * n + j] = 0.3 * std::sin(1.0 + static_cast<double>(i * n + j));
+          map.a[i * n + j] =
+            0.3 * std::sin(1.0 + static_cast<double>(i * n + j));
       }
     map.b = solution;
     for (std::size_t i = 0; i < n; ++i)

@@ -26,10 +26,6 @@
 #include "coupler/channel/channel_internals.hpp"
 #include "coupler/channel/tests/exchange_messages.hpp"
 
-#include <mpi.h>
-
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -39,9 +35,11 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <mpi.h>
 #include <random>
 #include <sstream>
 #include <thread>
+#include <unistd.h>
 
 using namespace fsci::coupler;
 using fsci::coupler::test_support::Digest;

@@ -4,24 +4,21 @@
 // peers did from their report files.
 
 #include "coupler/channel/channel.hpp"
-
 #include "coupler/channel/tests/exchange_messages.hpp"
-
-#include <gtest/gtest.h>
-
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <signal.h>
 #include <sstream>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 
 using namespace fsci::coupler;
 namespace fs = std::filesystem;
@@ -76,7 +73,7 @@ namespace
   {
   public:
     Process(const std::vector<std::string> &command, const fs::path &log)
-      : log(log)
+        : log(log)
     {
       pid = fork();
       if (pid == 0)
@@ -135,8 +132,8 @@ namespace
       return file_text(log);
     }
 
-    pid_t                  pid;
-    fs::path               log;
+    pid_t              pid;
+    fs::path           log;
     std::optional<int> status;
   };
 
@@ -180,12 +177,12 @@ namespace
   {
   public:
     explicit OmpiServer(const fs::path &directory)
-      : uri_file(directory / "ompi-server.uri")
-      , server({FSCI_COUPLER_OMPI_SERVER,
-                "--no-daemonize",
-                "--report-uri",
-                uri_file.string()},
-               directory / "ompi-server.log")
+        : uri_file(directory / "ompi-server.uri")
+        , server({FSCI_COUPLER_OMPI_SERVER,
+                  "--no-daemonize",
+                  "--report-uri",
+                  uri_file.string()},
+                 directory / "ompi-server.log")
     {
       const auto start = Clock::now();
       while (file_text(uri_file).empty() && seconds_since(start) < 20)
@@ -210,9 +207,9 @@ namespace
   {
   public:
     PeerLauncher(const Transport transport, const fs::path &work)
-      : transport(transport)
-      , work(work)
-      , exchange(work / "exchange")
+        : transport(transport)
+        , work(work)
+        , exchange(work / "exchange")
     {
       if (transport == Transport::mpi_ports)
         server.emplace(work);
@@ -225,11 +222,11 @@ namespace
     }
 
     std::unique_ptr<Process>
-    start(const std::string &name,
-          const std::string &partner,
-          const Role         role,
-          const std::string &scenario,
-          const double       timeout_seconds,
+    start(const std::string       &name,
+          const std::string       &partner,
+          const Role               role,
+          const std::string       &scenario,
+          const double             timeout_seconds,
           std::vector<std::string> extra = {}) const
     {
       std::vector<std::string> command;
@@ -241,25 +238,24 @@ namespace
                    "file:" + server->uri_file.string()};
       std::ostringstream timeout;
       timeout << timeout_seconds;
-      for (const std::string &word : {std::string(FSCI_COUPLER_CHANNEL_PEER),
-                                      std::string("--transport"),
-                                      to_string(transport),
-                                      std::string("--directory"),
-                                      exchange.string(),
-                                      std::string("--name"),
-                                      name,
-                                      std::string("--partner"),
-                                      partner,
-                                      std::string("--role"),
-                                      std::string(role == Role::accept ?
-                                                    "accept" :
-                                                    "connect"),
-                                      std::string("--timeout"),
-                                      timeout.str(),
-                                      std::string("--scenario"),
-                                      scenario,
-                                      std::string("--report"),
-                                      report(name).string()})
+      for (const std::string &word :
+           {std::string(FSCI_COUPLER_CHANNEL_PEER),
+            std::string("--transport"),
+            to_string(transport),
+            std::string("--directory"),
+            exchange.string(),
+            std::string("--name"),
+            name,
+            std::string("--partner"),
+            partner,
+            std::string("--role"),
+            std::string(role == Role::accept ? "accept" : "connect"),
+            std::string("--timeout"),
+            timeout.str(),
+            std::string("--scenario"),
+            scenario,
+            std::string("--report"),
+            report(name).string()})
         command.push_back(word);
       command.insert(command.end(), extra.begin(), extra.end());
       return std::make_unique<Process>(command, work / (name + ".log"));
@@ -292,9 +288,13 @@ TEST_P(ChannelBetweenProcesses, RoundTripCarriesEveryBitUnchanged)
 {
   const PeerLauncher launcher(GetParam(), work.path);
   constexpr int      repeats = 5;
-  auto               leader  = launcher.start(
-    "fluid", "solid", Role::accept, "exchange", 30,
-    {"--seed", "11", "--repeats", std::to_string(repeats)});
+  auto               leader =
+    launcher.start("fluid",
+                   "solid",
+                   Role::accept,
+                   "exchange",
+                   30,
+                   {"--seed", "11", "--repeats", std::to_string(repeats)});
   auto echo = launcher.start("solid", "fluid", Role::connect, "exchange", 30);
   ASSERT_EQ(leader->wait(hang_limit_seconds), 0) << leader->output();
   ASSERT_EQ(echo->wait(hang_limit_seconds), 0) << echo->output();
@@ -319,10 +319,11 @@ TEST_P(ChannelBetweenProcesses, KilledPartnerIsReportedSoonNotAtTheTimeout)
 {
   const PeerLauncher launcher(GetParam(), work.path);
   constexpr double   timeout = 30;
-  auto waiting = launcher.start("fluid", "solid", Role::accept, "receive", timeout);
-  auto victim  = launcher.start("solid", "fluid", Role::connect, "sleep", timeout);
-  ASSERT_TRUE(
-    wait_for_report(launcher.report("fluid"), "received state", 30))
+  auto               waiting =
+    launcher.start("fluid", "solid", Role::accept, "receive", timeout);
+  auto victim =
+    launcher.start("solid", "fluid", Role::connect, "sleep", timeout);
+  ASSERT_TRUE(wait_for_report(launcher.report("fluid"), "received state", 30))
     << waiting->output();
   ASSERT_TRUE(wait_for_report(launcher.report("solid"), "ready 1", 30));
   const pid_t victim_pid =
@@ -330,7 +331,7 @@ TEST_P(ChannelBetweenProcesses, KilledPartnerIsReportedSoonNotAtTheTimeout)
 
   const auto killed_at = Clock::now();
   ASSERT_EQ(kill(victim_pid, SIGKILL), 0);
-  const bool reported = wait_for_report(launcher.report("fluid"),
+  const bool   reported  = wait_for_report(launcher.report("fluid"),
                                         "partner_error ",
                                         hang_limit_seconds);
   const double detection = seconds_since(killed_at);
@@ -341,15 +342,17 @@ TEST_P(ChannelBetweenProcesses, KilledPartnerIsReportedSoonNotAtTheTimeout)
   // Well inside the 30 s timeout: the death itself was noticed (in about
   // 0.1 s; the bound is generous for a loaded machine).
   EXPECT_LT(detection, 10.0);
-  const std::string error = read_report(launcher.report("fluid")).at("partner_error");
+  const std::string error =
+    read_report(launcher.report("fluid")).at("partner_error");
   EXPECT_TRUE(contains(error, "fluid: partner solid")) << error;
   EXPECT_TRUE(contains(error, "has exited")) << error;
   EXPECT_TRUE(contains(error, "awaited 'state'")) << error;
   EXPECT_TRUE(contains(error, "step 5, iteration 2")) << error;
   EXPECT_TRUE(contains(error, "timeout 30 s")) << error;
   victim->wait(hang_limit_seconds);
-  std::cout << to_string(GetParam()) << ": SIGKILL of the partner reported after "
-            << detection << " s (timeout " << timeout << " s)\n";
+  std::cout << to_string(GetParam())
+            << ": SIGKILL of the partner reported after " << detection
+            << " s (timeout " << timeout << " s)\n";
 }
 
 TEST_P(ChannelBetweenProcesses, PartnerThatNeverComesTimesOutOnEitherSide)
@@ -358,8 +361,10 @@ TEST_P(ChannelBetweenProcesses, PartnerThatNeverComesTimesOutOnEitherSide)
   constexpr double   timeout = 2;
   // Two lonely peers at once, in the same directory but of different pairs.
   const auto start = Clock::now();
-  auto accepting = launcher.start("fluid", "solid", Role::accept, "open", timeout);
-  auto connecting = launcher.start("heat", "structure", Role::connect, "open", timeout);
+  auto       accepting =
+    launcher.start("fluid", "solid", Role::accept, "open", timeout);
+  auto connecting =
+    launcher.start("heat", "structure", Role::connect, "open", timeout);
   for (auto *peer : {accepting.get(), connecting.get()})
     {
       const auto status = peer->wait(hang_limit_seconds);
@@ -382,7 +387,8 @@ TEST_P(ChannelBetweenProcesses, PartnerThatNeverComesTimesOutOnEitherSide)
             << elapsed << " s (timeout " << timeout << " s)\n";
 }
 
-TEST_P(ChannelBetweenProcesses, HandshakeFilesOfAnEarlierRunAreNotTakenForThisRun)
+TEST_P(ChannelBetweenProcesses,
+       HandshakeFilesOfAnEarlierRunAreNotTakenForThisRun)
 {
   const PeerLauncher launcher(GetParam(), work.path);
   // An earlier run that ended: its messages (files) and pid files stay.
@@ -401,13 +407,11 @@ TEST_P(ChannelBetweenProcesses, HandshakeFilesOfAnEarlierRunAreNotTakenForThisRu
       if (dead == 0)
         _exit(0);
       waitpid(dead, nullptr, 0);
-      std::ofstream(launcher.exchange / "fluid.port")
-        << "host " << [] {
-             char name[256] = {};
-             gethostname(name, sizeof(name) - 1);
-             return std::string(name);
-           }()
-        << "\npid " << dead << "\nport 1.0:1\nsession 7\nstart_ticks 0\n";
+      std::ofstream(launcher.exchange / "fluid.port") << "host " << [] {
+        char name[256] = {};
+        gethostname(name, sizeof(name) - 1);
+        return std::string(name);
+      }() << "\npid " << dead << "\nport 1.0:1\nsession 7\nstart_ticks 0\n";
     }
   fs::remove(launcher.report("fluid"));
   fs::remove(launcher.report("solid"));
@@ -441,13 +445,15 @@ TEST(MpiPortsChannel, ConnectToAPortThatIsNeverAcceptedEndsTheProcess)
     launcher.start("fluid", "solid", Role::accept, "port-no-accept", 30);
   ASSERT_TRUE(wait_for_report(launcher.report("fluid"), "ready ", 30))
     << file_text(launcher.report("fluid")) << silent->output();
-  auto connecting = launcher.start("solid", "fluid", Role::connect, "receive", 2);
+  auto connecting =
+    launcher.start("solid", "fluid", Role::connect, "receive", 2);
   const auto status = connecting->wait(hang_limit_seconds);
   ASSERT_TRUE(status.has_value()) << "MPI_Comm_connect hung";
   // The watchdog ended it: no report line after "pid", the reason on stderr.
   EXPECT_NE(*status, 0);
   const std::string output = connecting->output();
-  EXPECT_TRUE(contains(output, "solid: partner fluid did not accept within 2 s"))
+  EXPECT_TRUE(
+    contains(output, "solid: partner fluid did not accept within 2 s"))
     << output;
   EXPECT_EQ(read_report(launcher.report("solid")).count("exit"), 0u);
   kill(std::stoi(read_report(launcher.report("fluid")).at("pid")), SIGKILL);
@@ -473,10 +479,10 @@ TEST(FilesChannel, ReceiveTimesOutNamingWhatItAwaited)
   accepting.join();
 
   Message state;
-  state.kind             = "state";
-  state.step             = 3;
-  state.iteration        = 1;
-  state.reals["u"]       = {1.0, 2.0};
+  state.kind       = "state";
+  state.step       = 3;
+  state.iteration  = 1;
+  state.reals["u"] = {1.0, 2.0};
   solid->send(state);
   EXPECT_EQ(fluid->receive(), state);
   try
@@ -494,7 +500,8 @@ TEST(FilesChannel, ReceiveTimesOutNamingWhatItAwaited)
         << text;
       EXPECT_TRUE(contains(text, fluid_options.directory)) << text;
     }
-  EXPECT_TRUE(fs::exists(work.path / "exchange" / "solid-to-fluid.00000001.msg"));
+  EXPECT_TRUE(
+    fs::exists(work.path / "exchange" / "solid-to-fluid.00000001.msg"));
 }
 
 TEST(ChannelOptions, BadOptionsAreChannelInputErrors)
@@ -535,6 +542,7 @@ TEST(ChannelOptions, BadOptionsAreChannelInputErrors)
     }
   catch (const ChannelInputError &error)
     {
-      EXPECT_TRUE(contains(error.what(), "needs MPI initialized")) << error.what();
+      EXPECT_TRUE(contains(error.what(), "needs MPI initialized"))
+        << error.what();
     }
 }

@@ -77,15 +77,15 @@ namespace fsci::coupler::test_support
   inline std::vector<double>
   awkward_doubles(const std::size_t count, std::mt19937_64 &random)
   {
-    std::vector<double> values = {0.0,
-                                  -0.0,
-                                  1.0 / 3.0,
-                                  std::numeric_limits<double>::denorm_min(),
-                                  -std::numeric_limits<double>::min(),
-                                  std::numeric_limits<double>::max(),
-                                  std::numeric_limits<double>::infinity(),
-                                  -std::numeric_limits<double>::infinity(),
-                                  std::numeric_limits<double>::quiet_NaN()};
+    std::vector<double> values           = {0.0,
+                                            -0.0,
+                                            1.0 / 3.0,
+                                            std::numeric_limits<double>::denorm_min(),
+                                            -std::numeric_limits<double>::min(),
+                                            std::numeric_limits<double>::max(),
+                                            std::numeric_limits<double>::infinity(),
+                                            -std::numeric_limits<double>::infinity(),
+                                            std::numeric_limits<double>::quiet_NaN()};
     const std::uint64_t nan_with_payload = 0x7ff00000deadbeefull;
     double              value;
     std::memcpy(&value, &nan_with_payload, sizeof(value));
@@ -107,23 +107,23 @@ namespace fsci::coupler::test_support
     std::vector<Message> messages;
 
     Message mesh;
-    mesh.kind                     = "mesh";
-    mesh.reals["positions"]       = awkward_doubles(3000, random);
-    mesh.integers["cells"]        = {0,
-                                     1,
-                                     -1,
-                                     std::numeric_limits<std::int64_t>::min(),
-                                     std::numeric_limits<std::int64_t>::max()};
-    mesh.texts["name"]            = "bar " + std::to_string(seed);
-    mesh.texts["empty"]           = "";
+    mesh.kind               = "mesh";
+    mesh.reals["positions"] = awkward_doubles(3000, random);
+    mesh.integers["cells"]  = {0,
+                               1,
+                               -1,
+                               std::numeric_limits<std::int64_t>::min(),
+                               std::numeric_limits<std::int64_t>::max()};
+    mesh.texts["name"]      = "bar " + std::to_string(seed);
+    mesh.texts["empty"]     = "";
     messages.push_back(mesh);
 
     Message empty_arrays;
-    empty_arrays.kind              = "state";
-    empty_arrays.step              = 1;
-    empty_arrays.iteration         = 2;
-    empty_arrays.reals["none"]     = {};
-    empty_arrays.integers["none"]  = {};
+    empty_arrays.kind             = "state";
+    empty_arrays.step             = 1;
+    empty_arrays.iteration        = 2;
+    empty_arrays.reals["none"]    = {};
+    empty_arrays.integers["none"] = {};
     messages.push_back(empty_arrays);
 
     Message nothing;
@@ -150,7 +150,8 @@ namespace fsci::coupler::test_support
   {
     Digest digest;
     for (const Message &message : test_messages(seed))
-      for (int repeat = 0; repeat < (message.kind == repeated_kind ? repeats : 1);
+      for (int repeat = 0;
+           repeat < (message.kind == repeated_kind ? repeats : 1);
            ++repeat)
         digest.add(message);
     return digest.hex();

@@ -1,8 +1,7 @@
 #include "coupler/channel/message_codec.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 using namespace fsci::coupler;
@@ -26,16 +25,16 @@ namespace
 
 TEST(MessageCodec, RoundTripKeepsEveryBitAndTheEnvelope)
 {
-  const Message     message = sample_message();
-  const auto        bytes   = codec::encode(message, {42, 7});
-  codec::Envelope   envelope;
-  const Message     decoded = codec::decode(bytes, envelope, "test");
+  const Message   message = sample_message();
+  const auto      bytes   = codec::encode(message, {42, 7});
+  codec::Envelope envelope;
+  const Message   decoded = codec::decode(bytes, envelope, "test");
   EXPECT_EQ(decoded, message);
   EXPECT_EQ(envelope.session, 42u);
   EXPECT_EQ(envelope.sequence, 7u);
   // NaN != NaN as a double, but the comparison is bitwise; a changed sign of
   // zero is a different message.
-  Message other = message;
+  Message other                = message;
   other.reals["velocities"][0] = 0.0;
   EXPECT_NE(other, message);
 }
@@ -44,10 +43,8 @@ TEST(MessageCodec, TruncatedOrAlteredBytesAreRejectedNamingTheSource)
 {
   const auto      bytes = codec::encode(sample_message(), {1, 1});
   codec::Envelope envelope;
-  for (const std::size_t size : {std::size_t(0),
-                                 std::size_t(10),
-                                 bytes.size() / 2,
-                                 bytes.size() - 1})
+  for (const std::size_t size :
+       {std::size_t(0), std::size_t(10), bytes.size() / 2, bytes.size() - 1})
     {
       const std::vector<char> truncated(bytes.begin(), bytes.begin() + size);
       try
