@@ -235,21 +235,14 @@ namespace fsci::coupler::internal
     struct stat status;
     fstat(file, &status);
     content.resize(static_cast<std::size_t>(status.st_size));
-    std::size_t done = 0;
-    while (done < content.size())
+    try
       {
-        const auto n =
-          ::read(file, content.data() + done, content.size() - done);
-        if (n < 0 && errno == EINTR)
-          continue;
-        if (n <= 0)
-          {
-            const std::string why = n < 0 ? std::strerror(errno) : "it shrank";
-            ::close(file);
-            throw std::runtime_error("coupler: cannot read " + path.string() +
-                                     ": " + why);
-          }
-        done += static_cast<std::size_t>(n);
+        read_exactly(file, content.data(), content.size(), path);
+      }
+    catch (...)
+      {
+        ::close(file);
+        throw;
       }
     ::close(file);
     return true;
@@ -270,6 +263,13 @@ namespace fsci::coupler::internal
                         const char                  *data,
                         const std::size_t            size)
   {
+    write_file_atomically(path, {{data, size}});
+  }
+
+  void
+  write_file_atomically(const std::filesystem::path  &path,
+                        const std::vector<FilePiece> &pieces)
+  {
     const std::filesystem::path temporary =
       path.string() + ".tmp" + std::to_string(getpid());
     const int file =
@@ -277,20 +277,24 @@ namespace fsci::coupler::internal
     if (file < 0)
       throw std::runtime_error("coupler: cannot write " + temporary.string() +
                                ": " + std::strerror(errno));
-    std::size_t written = 0;
-    while (written < size)
+    for (const FilePiece &piece : pieces)
       {
-        const auto n = ::write(file, data + written, size - written);
-        if (n < 0 && errno == EINTR)
-          continue;
-        if (n < 0)
+        std::size_t written = 0;
+        while (written < piece.size)
           {
-            const std::string why = std::strerror(errno);
-            ::close(file);
-            throw std::runtime_error("coupler: cannot write " +
-                                     temporary.string() + ": " + why);
+            const auto n =
+              ::write(file, piece.data + written, piece.size - written);
+            if (n < 0 && errno == EINTR)
+              continue;
+            if (n < 0)
+              {
+                const std::string why = std::strerror(errno);
+                ::close(file);
+                throw std::runtime_error("coupler: cannot write " +
+                                         temporary.string() + ": " + why);
+              }
+            written += static_cast<std::size_t>(n);
           }
-        written += static_cast<std::size_t>(n);
       }
     ::close(file);
     std::error_code error;
@@ -298,6 +302,26 @@ namespace fsci::coupler::internal
     if (error)
       throw std::runtime_error("coupler: cannot rename " + temporary.string() +
                                " to " + path.string() + ": " + error.message());
+  }
+
+  void
+  read_exactly(const int                    file,
+               char                        *data,
+               const std::size_t            size,
+               const std::filesystem::path &path)
+  {
+    std::size_t done = 0;
+    while (done < size)
+      {
+        const auto n = ::read(file, data + done, size - done);
+        if (n < 0 && errno == EINTR)
+          continue;
+        if (n <= 0)
+          throw std::runtime_error(
+            "coupler: cannot read " + path.string() + ": " +
+            (n < 0 ? std::string(std::strerror(errno)) : "it ends early"));
+        done += static_cast<std::size_t>(n);
+      }
   }
 
   void

@@ -69,6 +69,25 @@ namespace fsci::coupler::internal
                         const char       *data,
                         const std::size_t size);
 
+  /** A piece of a file to write: bytes in memory. */
+  struct FilePiece
+  {
+    const char *data;
+    std::size_t size;
+  };
+
+  /** The pieces one after the other, written and renamed as above. */
+  void
+  write_file_atomically(const std::filesystem::path &,
+                        const std::vector<FilePiece> &pieces);
+
+  /** Reads exactly size bytes from an open file (std::runtime_error). */
+  void
+  read_exactly(int                          file,
+               char                        *data,
+               std::size_t                  size,
+               const std::filesystem::path &path);
+
   /** Now plus the given number of seconds. */
   inline Clock::time_point
   deadline_after(const double seconds)

@@ -15,10 +15,15 @@
 #include "coupler/channel/channel_internals.hpp"
 #include "coupler/channel/message_codec.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <iomanip>
 #include <sstream>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 
 namespace fsci::coupler::internal
 {
@@ -52,13 +57,18 @@ namespace fsci::coupler::internal
       void
       send(const Message &message) override
       {
-        const auto bytes =
-          codec::encode(message, {self.session, ++sent_messages});
+        // Head, arrays and trailer straight from the message: no copy of
+        // the arrays.
+        const auto head =
+          codec::encode_head(message, {self.session, ++sent_messages});
+        std::vector<FilePiece> pieces = {{head.data(), head.size()}};
+        for (const codec::Span &span : codec::data_spans(message))
+          pieces.push_back({span.data, span.bytes});
+        pieces.push_back({codec::trailer, sizeof(codec::trailer)});
         write_file_atomically(message_path(state.options.name,
                                            state.options.partner,
                                            sent_messages),
-                              bytes.data(),
-                              bytes.size());
+                              pieces);
       }
 
       Message
@@ -67,13 +77,15 @@ namespace fsci::coupler::internal
         const auto sequence = received_messages + 1;
         const auto path =
           message_path(state.options.partner, state.options.name, sequence);
-        const auto start    = Clock::now();
         const auto deadline = deadline_after(state.options.timeout_seconds);
-        auto       next_liveness_check = start + liveness_interval;
+        auto       next_liveness_check = Clock::now() + liveness_interval;
         Backoff    backoff;
-        std::vector<char> content;
-        while (!read_file_if_present(path, content))
+        int        file;
+        while ((file = ::open(path.c_str(), O_RDONLY)) < 0)
           {
+            if (errno != ENOENT)
+              throw std::runtime_error("coupler: cannot read " + path.string() +
+                                       ": " + std::strerror(errno));
             const auto now = Clock::now();
             if (now >= next_liveness_check)
               {
@@ -81,7 +93,7 @@ namespace fsci::coupler::internal
                 if (is_gone(partner))
                   {
                     // Its last message may have landed just before it exited.
-                    if (read_file_if_present(path, content))
+                    if ((file = ::open(path.c_str(), O_RDONLY)) >= 0)
                       break;
                     throw PartnerError(state.partner_error_text(
                       "(pid " + std::to_string(partner.pid) + " on " +
@@ -100,7 +112,17 @@ namespace fsci::coupler::internal
           }
 
         codec::Envelope envelope;
-        const Message message = codec::decode(content, envelope, path.string());
+        Message         message;
+        try
+          {
+            message = read_message(file, path, envelope);
+          }
+        catch (...)
+          {
+            ::close(file);
+            throw;
+          }
+        ::close(file);
         if (envelope.session != partner.session ||
             envelope.sequence != sequence)
           throw PartnerError(state.partner_error_text(
@@ -124,6 +146,45 @@ namespace fsci::coupler::internal
       }
 
     private:
+      // The head, then the arrays read straight into the message's vectors.
+      static Message
+      read_message(const int        file,
+                   const fs::path  &path,
+                   codec::Envelope &envelope)
+      {
+        struct stat status;
+        fstat(file, &status);
+        const auto file_bytes = static_cast<std::uint64_t>(status.st_size);
+        std::vector<char> head(codec::prefix_bytes);
+        if (file_bytes < head.size())
+          throw std::runtime_error("coupler: " + path.string() +
+                                   " is not a coupler message: it ends early");
+        read_exactly(file, head.data(), head.size(), path);
+        const auto sizes = codec::decode_prefix(head.data(), path.string());
+        if (sizes.description_bytes > file_bytes ||
+            codec::prefix_bytes + sizes.description_bytes + sizes.data_bytes +
+                sizeof(codec::trailer) !=
+              file_bytes)
+          throw std::runtime_error("coupler: " + path.string() +
+                                   " is not a coupler message: its size does "
+                                   "not match its prefix");
+        head.resize(codec::prefix_bytes + sizes.description_bytes);
+        read_exactly(file,
+                     head.data() + codec::prefix_bytes,
+                     sizes.description_bytes,
+                     path);
+        Message message = codec::decode_head(head, envelope, path.string());
+        for (const codec::Span &span : codec::data_spans(message))
+          read_exactly(file, span.data, span.bytes, path);
+        char trailer[sizeof(codec::trailer)];
+        read_exactly(file, trailer, sizeof(trailer), path);
+        if (std::memcmp(trailer, codec::trailer, sizeof(trailer)) != 0)
+          throw std::runtime_error("coupler: " + path.string() +
+                                   " is not a coupler message: it does not "
+                                   "end with its trailer");
+        return message;
+      }
+
       fs::path
       directory() const
       {

@@ -7,10 +7,8 @@ namespace fsci::coupler::codec
 {
   namespace
   {
-    constexpr char magic[8]   = {'F', 'S', 'C', 'I', 'M', 'S', 'G', '\0'};
-    constexpr char trailer[4] = {'E', 'N', 'D', 'M'};
+    constexpr char magic[8] = {'F', 'S', 'C', 'I', 'M', 'S', 'G', '\0'};
     constexpr std::uint32_t byte_order_mark = 0x01020304u;
-    constexpr std::size_t   header_bytes    = 8 + 4 + 4 + 8 + 8 + 8 + 4 + 4 + 8;
 
     class Writer
     {
@@ -41,14 +39,6 @@ namespace fsci::coupler::codec
         raw(text.data(), text.size());
       }
 
-      template <typename T>
-      void
-      array(const std::vector<T> &values)
-      {
-        value<std::uint64_t>(values.size());
-        raw(values.data(), values.size() * sizeof(T));
-      }
-
     private:
       std::vector<char> &bytes;
     };
@@ -56,19 +46,22 @@ namespace fsci::coupler::codec
     class Reader
     {
     public:
-      Reader(const std::vector<char> &bytes, const std::string &source)
-          : bytes(bytes)
+      Reader(const char        *data,
+             const std::size_t  size,
+             const std::string &source)
+          : data(data)
+          , size(size)
           , source(source)
       {
       }
 
       void
-      raw(void *data, const std::size_t size)
+      raw(void *destination, const std::size_t bytes)
       {
-        if (size > bytes.size() - position)
+        if (bytes > remaining())
           fail("it ends early");
-        std::memcpy(data, bytes.data() + position, size);
-        position += size;
+        std::memcpy(destination, data + position, bytes);
+        position += bytes;
       }
 
       template <typename T>
@@ -83,24 +76,18 @@ namespace fsci::coupler::codec
       std::string
       text()
       {
-        std::string text(length(1), '\0');
+        const auto length = value<std::uint64_t>();
+        if (length > remaining())
+          fail("a text is longer than the message");
+        std::string text(length, '\0');
         raw(text.data(), text.size());
         return text;
-      }
-
-      template <typename T>
-      std::vector<T>
-      array()
-      {
-        std::vector<T> values(length(sizeof(T)));
-        raw(values.data(), values.size() * sizeof(T));
-        return values;
       }
 
       std::size_t
       remaining() const
       {
-        return bytes.size() - position;
+        return size - position;
       }
 
       [[noreturn]] void
@@ -111,46 +98,84 @@ namespace fsci::coupler::codec
       }
 
     private:
-      // A length read from the bytes, checked against what is left, so that a
-      // corrupt length cannot allocate more than the message holds.
-      std::size_t
-      length(const std::size_t element_size)
-      {
-        const auto count = value<std::uint64_t>();
-        if (count > remaining() / element_size)
-          fail("a length exceeds its size");
-        return count;
-      }
-
-      const std::vector<char> &bytes;
-      const std::string       &source;
-      std::size_t              position = 0;
+      const char        *data;
+      std::size_t        size;
+      const std::string &source;
+      std::size_t        position = 0;
     };
-  } // namespace
 
-  namespace
-  {
-    std::size_t
-    encoded_size(const Message &message)
+    template <typename T>
+    std::uint64_t
+    data_bytes_of(const std::map<std::string, std::vector<T>> &arrays)
     {
-      std::size_t size =
-        header_bytes + 8 + message.kind.size() + 3 * 8 + sizeof(trailer);
-      for (const auto &[name, values] : message.reals)
-        size += 16 + name.size() + values.size() * sizeof(double);
-      for (const auto &[name, values] : message.integers)
-        size += 16 + name.size() + values.size() * sizeof(std::int64_t);
-      for (const auto &[name, text] : message.texts)
-        size += 16 + name.size() + text.size();
-      return size;
+      std::uint64_t bytes = 0;
+      for (const auto &[name, values] : arrays)
+        bytes += values.size() * sizeof(T);
+      return bytes;
+    }
+
+    template <typename MessageType>
+    std::vector<Span>
+    spans_of(MessageType &message)
+    {
+      std::vector<Span> spans;
+      for (auto &[name, values] : message.reals)
+        if (!values.empty())
+          spans.push_back(
+            {const_cast<char *>(reinterpret_cast<const char *>(values.data())),
+             values.size() * sizeof(double)});
+      for (auto &[name, values] : message.integers)
+        if (!values.empty())
+          spans.push_back(
+            {const_cast<char *>(reinterpret_cast<const char *>(values.data())),
+             values.size() * sizeof(std::int64_t)});
+      return spans;
+    }
+
+    // An array length read from a description, checked against the data
+    // that the prefix announced, so that a corrupt length cannot allocate
+    // more than the message holds.
+    std::size_t
+    checked_count(Reader           &reader,
+                  const std::size_t element_bytes,
+                  std::uint64_t    &data_left)
+    {
+      const auto count = reader.value<std::uint64_t>();
+      if (count > data_left / element_bytes)
+        reader.fail("its arrays exceed its data size");
+      data_left -= count * element_bytes;
+      return count;
     }
   } // namespace
 
   std::vector<char>
-  encode(const Message &message, const Envelope &envelope)
+  encode_head(const Message &message, const Envelope &envelope)
   {
-    std::vector<char> bytes;
-    bytes.reserve(encoded_size(message));
-    Writer writer(bytes);
+    std::vector<char> description;
+    Writer            describe(description);
+    describe.text(message.kind);
+    describe.value<std::uint64_t>(message.reals.size());
+    for (const auto &[name, values] : message.reals)
+      {
+        describe.text(name);
+        describe.value<std::uint64_t>(values.size());
+      }
+    describe.value<std::uint64_t>(message.integers.size());
+    for (const auto &[name, values] : message.integers)
+      {
+        describe.text(name);
+        describe.value<std::uint64_t>(values.size());
+      }
+    describe.value<std::uint64_t>(message.texts.size());
+    for (const auto &[name, text] : message.texts)
+      {
+        describe.text(name);
+        describe.text(text);
+      }
+
+    std::vector<char> head;
+    head.reserve(prefix_bytes + description.size());
+    Writer writer(head);
     writer.raw(magic, sizeof(magic));
     writer.value<std::uint32_t>(format_version);
     writer.value<std::uint32_t>(byte_order_mark);
@@ -159,42 +184,17 @@ namespace fsci::coupler::codec
     writer.value<std::int64_t>(message.step);
     writer.value<std::int32_t>(message.iteration);
     writer.value<std::uint32_t>(0);
-    const std::size_t payload_size_offset = bytes.size();
-    writer.value<std::uint64_t>(0);
-
-    writer.text(message.kind);
-    writer.value<std::uint64_t>(message.reals.size());
-    for (const auto &[name, values] : message.reals)
-      {
-        writer.text(name);
-        writer.array(values);
-      }
-    writer.value<std::uint64_t>(message.integers.size());
-    for (const auto &[name, values] : message.integers)
-      {
-        writer.text(name);
-        writer.array(values);
-      }
-    writer.value<std::uint64_t>(message.texts.size());
-    for (const auto &[name, text] : message.texts)
-      {
-        writer.text(name);
-        writer.text(text);
-      }
-    const std::uint64_t payload_size = bytes.size() - header_bytes;
-    std::memcpy(bytes.data() + payload_size_offset,
-                &payload_size,
-                sizeof(payload_size));
-    writer.raw(trailer, sizeof(trailer));
-    return bytes;
+    writer.value<std::uint64_t>(description.size());
+    writer.value<std::uint64_t>(data_bytes_of(message.reals) +
+                                data_bytes_of(message.integers));
+    writer.raw(description.data(), description.size());
+    return head;
   }
 
-  Message
-  decode(const std::vector<char> &bytes,
-         Envelope                &envelope,
-         const std::string       &source)
+  Sizes
+  decode_prefix(const char *prefix, const std::string &source)
   {
-    Reader reader(bytes, source);
+    Reader reader(prefix, prefix_bytes, source);
     char   found_magic[sizeof(magic)];
     reader.raw(found_magic, sizeof(found_magic));
     if (std::memcmp(found_magic, magic, sizeof(magic)) != 0)
@@ -206,6 +206,26 @@ namespace fsci::coupler::codec
                   std::to_string(format_version));
     if (reader.value<std::uint32_t>() != byte_order_mark)
       reader.fail("written with another byte order");
+    Reader sizes(prefix + prefix_bytes - 16, 16, source);
+    Sizes  result;
+    result.description_bytes = sizes.value<std::uint64_t>();
+    result.data_bytes        = sizes.value<std::uint64_t>();
+    return result;
+  }
+
+  Message
+  decode_head(const std::vector<char> &head,
+              Envelope                &envelope,
+              const std::string       &source)
+  {
+    if (head.size() < prefix_bytes)
+      Reader(head.data(), head.size(), source).fail("it ends early");
+    const Sizes sizes = decode_prefix(head.data(), source);
+    Reader      reader(head.data(), head.size(), source);
+    if (sizes.description_bytes != head.size() - prefix_bytes)
+      reader.fail("its head is not the size its prefix says");
+    char skipped[16];
+    reader.raw(skipped, 16); // magic, version, byte-order mark
 
     Message message;
     envelope.session  = reader.value<std::uint64_t>();
@@ -213,31 +233,80 @@ namespace fsci::coupler::codec
     message.step      = reader.value<std::int64_t>();
     message.iteration = reader.value<std::int32_t>();
     reader.value<std::uint32_t>();
-    const auto payload_bytes = reader.value<std::uint64_t>();
-    if (payload_bytes + sizeof(trailer) != reader.remaining())
-      reader.fail("its size does not match its header");
+    reader.value<std::uint64_t>();
+    std::uint64_t data_left = reader.value<std::uint64_t>();
 
     message.kind = reader.text();
     for (auto n = reader.value<std::uint64_t>(); n > 0; --n)
       {
-        std::string name    = reader.text();
-        message.reals[name] = reader.array<double>();
+        std::string name = reader.text();
+        message.reals[name].resize(
+          checked_count(reader, sizeof(double), data_left));
       }
     for (auto n = reader.value<std::uint64_t>(); n > 0; --n)
       {
-        std::string name       = reader.text();
-        message.integers[name] = reader.array<std::int64_t>();
+        std::string name = reader.text();
+        message.integers[name].resize(
+          checked_count(reader, sizeof(std::int64_t), data_left));
       }
     for (auto n = reader.value<std::uint64_t>(); n > 0; --n)
       {
         std::string name    = reader.text();
         message.texts[name] = reader.text();
       }
-    char found_trailer[sizeof(trailer)];
-    reader.raw(found_trailer, sizeof(found_trailer));
-    if (std::memcmp(found_trailer, trailer, sizeof(trailer)) != 0 ||
-        reader.remaining() != 0)
-      reader.fail("its payload does not end where its header says");
+    if (data_left != 0 || reader.remaining() != 0)
+      reader.fail("its description does not match its sizes");
+    return message;
+  }
+
+  std::vector<Span>
+  data_spans(Message &message)
+  {
+    return spans_of(message);
+  }
+
+  std::vector<Span>
+  data_spans(const Message &message)
+  {
+    return spans_of(message);
+  }
+
+  std::vector<char>
+  encode(const Message &message, const Envelope &envelope)
+  {
+    std::vector<char> bytes = encode_head(message, envelope);
+    for (const Span &span : data_spans(message))
+      bytes.insert(bytes.end(), span.data, span.data + span.bytes);
+    bytes.insert(bytes.end(), trailer, trailer + sizeof(trailer));
+    return bytes;
+  }
+
+  Message
+  decode(const std::vector<char> &bytes,
+         Envelope                &envelope,
+         const std::string       &source)
+  {
+    Reader reader(bytes.data(), bytes.size(), source);
+    if (bytes.size() < prefix_bytes)
+      reader.fail("it ends early");
+    const Sizes sizes = decode_prefix(bytes.data(), source);
+    if (sizes.description_bytes > bytes.size() - prefix_bytes ||
+        sizes.data_bytes + sizeof(trailer) !=
+          bytes.size() - prefix_bytes - sizes.description_bytes)
+      reader.fail("its size does not match its prefix");
+    const std::size_t head_bytes = prefix_bytes + sizes.description_bytes;
+    Message           message =
+      decode_head(std::vector<char>(bytes.begin(), bytes.begin() + head_bytes),
+                  envelope,
+                  source);
+    std::size_t position = head_bytes;
+    for (const Span &span : data_spans(message))
+      {
+        std::memcpy(span.data, bytes.data() + position, span.bytes);
+        position += span.bytes;
+      }
+    if (std::memcmp(bytes.data() + position, trailer, sizeof(trailer)) != 0)
+      reader.fail("it does not end with its trailer");
     return message;
   }
 } // namespace fsci::coupler::codec

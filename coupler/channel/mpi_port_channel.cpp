@@ -11,12 +11,13 @@
 // thread that prints the reason and ends the process with
 // partner_lost_exit_status.
 //
-// A message is two or more MPI messages: its size (tag 1), then the encoded
-// bytes (tag 2) in chunks of at most 1 MiB (each completed chunk tells the
-// polling loop that the transfer progresses, see Backoff). send() returns
-// once MPI has completed its requests: Open MPI moves data only inside MPI
-// calls, so a message left in flight while its sender computes would not
-// arrive. Small messages complete at once; a large one when the partner
+// A message is several MPI messages (see message_codec.hpp): the size of its
+// head (tag 1), the head (tag 2), then each array straight from and into the
+// Message's own vectors (tag 3), in chunks of at most 1 MiB (each completed
+// chunk tells the polling loop that the transfer progresses, see Backoff).
+// send() returns once MPI has completed its requests: Open MPI moves data only
+// inside MPI calls, so a message left in flight while its sender computes would
+// not arrive. Small messages complete at once; a large one when the partner
 // receives it, so the two sides must not both send large messages at the
 // same time (in the Picard loop they take turns). Every wait polls
 // MPI_Testsome against the deadline and, on this host, the partner's
@@ -33,6 +34,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 namespace fsci::coupler::internal
 {
@@ -40,10 +42,13 @@ namespace fsci::coupler::internal
   {
     namespace fs = std::filesystem;
 
-    constexpr int         size_tag          = 1;
-    constexpr int         payload_tag       = 2;
-    constexpr std::size_t max_chunk_bytes   = std::size_t(1) << 20;
-    constexpr auto        liveness_interval = std::chrono::milliseconds(100);
+    constexpr int head_size_tag = 1;
+    constexpr int head_tag      = 2;
+    constexpr int data_tag      = 3;
+    // A head holds names and texts only; more is a corrupt size.
+    constexpr std::uint64_t max_head_bytes    = std::uint64_t(1) << 30;
+    constexpr std::size_t   max_chunk_bytes   = std::size_t(1) << 20;
+    constexpr auto          liveness_interval = std::chrono::milliseconds(100);
 
     std::string
     mpi_error_text(const int code)
@@ -168,32 +173,25 @@ namespace fsci::coupler::internal
         check_not_broken();
         const auto deadline = this->deadline();
         const auto taken    = "'" + message.kind + "' to be taken";
-        outgoing_bytes =
-          codec::encode(message, {self.session, ++sent_messages});
-        outgoing_size = outgoing_bytes.size();
-        std::vector<MPI_Request> requests(1);
-        check(MPI_Isend(&outgoing_size,
-                        1,
-                        MPI_UINT64_T,
-                        0,
-                        size_tag,
-                        intercommunicator,
-                        requests.data()),
-              taken);
-        for (std::size_t offset = 0; offset < outgoing_bytes.size();
-             offset += max_chunk_bytes)
-          {
-            requests.emplace_back();
-            check(MPI_Isend(outgoing_bytes.data() + offset,
-                            static_cast<int>(std::min(
-                              max_chunk_bytes, outgoing_bytes.size() - offset)),
-                            MPI_BYTE,
-                            0,
-                            payload_tag,
-                            intercommunicator,
-                            &requests.back()),
-                  taken);
-          }
+        outgoing_head =
+          codec::encode_head(message, {self.session, ++sent_messages});
+        outgoing_head_size = outgoing_head.size();
+        std::vector<MPI_Request> requests;
+        post(requests,
+             MPI_Isend,
+             &outgoing_head_size,
+             sizeof(outgoing_head_size),
+             head_size_tag,
+             taken);
+        post(requests,
+             MPI_Isend,
+             outgoing_head.data(),
+             outgoing_head.size(),
+             head_tag,
+             taken);
+        // The arrays go from the message's own memory, uncopied.
+        for (const codec::Span &span : codec::data_spans(message))
+          post(requests, MPI_Isend, span.data, span.bytes, data_tag, taken);
         wait_for(requests, deadline, taken, "took nothing for ");
       }
 
@@ -202,42 +200,35 @@ namespace fsci::coupler::internal
       {
         check_not_broken();
         const auto               deadline = this->deadline();
-        std::vector<MPI_Request> requests(1);
-        check(MPI_Irecv(&incoming_size,
-                        1,
-                        MPI_UINT64_T,
-                        0,
-                        size_tag,
-                        intercommunicator,
-                        requests.data()),
-              awaited);
+        std::vector<MPI_Request> requests;
+        post(requests,
+             MPI_Irecv,
+             &incoming_head_size,
+             sizeof(incoming_head_size),
+             head_size_tag,
+             awaited);
         wait_for(requests, deadline, awaited, "sent nothing for ");
 
-        incoming_bytes.assign(incoming_size, '\0');
+        const auto        sequence = received_messages + 1;
+        const std::string source   = "message " + std::to_string(sequence) +
+                                   " from " + state.options.partner;
+        if (incoming_head_size < codec::prefix_bytes ||
+            incoming_head_size > max_head_bytes)
+          fail("sent a message head of " + std::to_string(incoming_head_size) +
+                 " bytes",
+               awaited);
+        incoming_head.assign(incoming_head_size, '\0');
         requests.clear();
-        for (std::size_t offset = 0; offset < incoming_bytes.size();
-             offset += max_chunk_bytes)
-          {
-            requests.emplace_back();
-            check(MPI_Irecv(incoming_bytes.data() + offset,
-                            static_cast<int>(std::min(
-                              max_chunk_bytes, incoming_bytes.size() - offset)),
-                            MPI_BYTE,
-                            0,
-                            payload_tag,
-                            intercommunicator,
-                            &requests.back()),
-                  awaited);
-          }
+        post(requests,
+             MPI_Irecv,
+             incoming_head.data(),
+             incoming_head.size(),
+             head_tag,
+             awaited);
         wait_for(requests, deadline, awaited, "sent nothing for ");
 
         codec::Envelope envelope;
-        const auto      sequence = received_messages + 1;
-        const Message   message =
-          codec::decode(incoming_bytes,
-                        envelope,
-                        "message " + std::to_string(sequence) + " from " +
-                          state.options.partner);
+        Message message = codec::decode_head(incoming_head, envelope, source);
         if (envelope.session != partner.session ||
             envelope.sequence != sequence)
           fail("sent message " + std::to_string(envelope.sequence) +
@@ -245,9 +236,17 @@ namespace fsci::coupler::internal
                  " where message " + std::to_string(sequence) + " of session " +
                  std::to_string(partner.session) + " was due",
                awaited);
+        // Straight into the message's arrays. Should a cancel come too
+        // late, the channel is broken and the message kept (incoming), so
+        // that the memory outlives the requests.
+        incoming = std::move(message);
+        requests.clear();
+        for (const codec::Span &span : codec::data_spans(incoming))
+          post(requests, MPI_Irecv, span.data, span.bytes, data_tag, awaited);
+        wait_for(requests, deadline, awaited, "sent nothing for ");
         ++received_messages;
-        state.note_received(message);
-        return message;
+        state.note_received(incoming);
+        return std::move(incoming);
       }
 
       std::string
@@ -301,6 +300,38 @@ namespace fsci::coupler::internal
           throw PartnerError(state.partner_error_text("was lost earlier",
                                                       awaited,
                                                       description()));
+      }
+
+      // Posts MPI_Isend or MPI_Irecv of raw bytes, in chunks of at most
+      // max_chunk_bytes (MPI counts are int; and each completed chunk tells
+      // the polling that the transfer progresses).
+      template <typename Operation, typename Bytes>
+      void
+      post(std::vector<MPI_Request> &requests,
+           Operation                 operation,
+           Bytes                    *data,
+           const std::size_t         bytes,
+           const int                 tag,
+           const std::string        &waiting_for)
+      {
+        auto *begin = reinterpret_cast<
+          std::conditional_t<std::is_const_v<Bytes>, const char, char> *>(data);
+        std::size_t offset = 0;
+        do
+          {
+            const auto chunk = std::min(max_chunk_bytes, bytes - offset);
+            requests.emplace_back();
+            check(operation(const_cast<char *>(begin + offset),
+                            static_cast<int>(chunk),
+                            MPI_BYTE,
+                            0,
+                            tag,
+                            intercommunicator,
+                            &requests.back()),
+                  waiting_for);
+            offset += chunk;
+          }
+        while (offset < bytes);
       }
 
       // Polls the requests to completion; completed ones become
@@ -492,14 +523,15 @@ namespace fsci::coupler::internal
       ProcessIdentity   partner;
       Role              role;
       std::string       port_name;
-      MPI_Comm          intercommunicator = MPI_COMM_NULL;
-      bool              broken            = false;
-      std::uint64_t     sent_messages     = 0;
-      std::uint64_t     received_messages = 0;
-      std::uint64_t     outgoing_size     = 0;
-      std::vector<char> outgoing_bytes;
-      std::uint64_t     incoming_size = 0;
-      std::vector<char> incoming_bytes;
+      MPI_Comm          intercommunicator  = MPI_COMM_NULL;
+      bool              broken             = false;
+      std::uint64_t     sent_messages      = 0;
+      std::uint64_t     received_messages  = 0;
+      std::uint64_t     outgoing_head_size = 0;
+      std::vector<char> outgoing_head;
+      std::uint64_t     incoming_head_size = 0;
+      std::vector<char> incoming_head;
+      Message           incoming;
     };
   } // namespace
 

@@ -1,6 +1,7 @@
 #include "coupler/channel/message_codec.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <limits>
 
@@ -62,4 +63,38 @@ TEST(MessageCodec, TruncatedOrAlteredBytesAreRejectedNamingTheSource)
   auto other_version = bytes;
   other_version[8]   = 9;
   EXPECT_THROW(codec::decode(other_version, envelope, "v"), std::runtime_error);
+}
+
+TEST(MessageCodec, HeadAndDataSpansAreTheWholeMessage)
+{
+  // The transports send the head and then the arrays from data_spans(): the
+  // same bytes as encode(), without the trailer.
+  Message           message = sample_message();
+  const auto        head    = codec::encode_head(message, {3, 4});
+  const auto        whole   = codec::encode(message, {3, 4});
+  std::vector<char> pieces  = head;
+  for (const codec::Span &span : codec::data_spans(message))
+    pieces.insert(pieces.end(), span.data, span.data + span.bytes);
+  pieces.insert(pieces.end(),
+                codec::trailer,
+                codec::trailer + sizeof(codec::trailer));
+  EXPECT_EQ(pieces, whole);
+
+  // decode_head sizes every array, ready to be read into.
+  codec::Envelope envelope;
+  Message         sized = codec::decode_head(head, envelope, "head");
+  EXPECT_EQ(sized.reals.at("velocities").size(), 4u);
+  EXPECT_EQ(sized.reals.at("empty").size(), 0u);
+  EXPECT_EQ(sized.integers.at("nodes").size(), 2u);
+  EXPECT_EQ(sized.texts, message.texts);
+  EXPECT_EQ(envelope.sequence, 4u);
+
+  // An array count beyond the data that the prefix announces is rejected
+  // before anything is allocated for it.
+  auto                corrupt           = head;
+  const std::size_t   data_bytes_offset = codec::prefix_bytes - 8;
+  const std::uint64_t too_little        = 8;
+  std::memcpy(corrupt.data() + data_bytes_offset, &too_little, 8);
+  EXPECT_THROW(codec::decode_head(corrupt, envelope, "head"),
+               std::runtime_error);
 }
