@@ -154,8 +154,9 @@ namespace fsci::coupler::internal
 
       ~MpiPortChannel() override
       {
-        if (broken)
-          return; // Disconnecting from a lost partner could block.
+        // Disconnecting from a lost partner could block.
+        if (broken || is_gone(partner))
+          return;
         // MPI_Comm_disconnect waits for the partner's; a partner that never
         // comes to it must not keep this process alive.
         Watchdog watchdog(deadline(),
