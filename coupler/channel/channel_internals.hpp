@@ -97,10 +97,12 @@ namespace fsci::coupler::internal
   }
 
   /**
-   * The pause between two looks for something from the partner: none for
-   * the first 2 ms after the start or the last progress (a message that is
-   * streaming in needs the polls to progress), then sleeps that grow from
-   * 0.1 ms to 5 ms, so that a long wait costs the partner next to no CPU.
+   * The pause between two looks for something from the partner: a yield
+   * only, for the first 20 ms after the start or the last progress (Open
+   * MPI moves a message only while it is polled: with 2 ms instead, a
+   * round trip of 1e6 doubles took 46 ms here rather than 17-23 ms), then
+   * sleeps that grow from 0.1 ms to 5 ms, so that a long wait costs the
+   * partner next to no CPU.
    */
   class Backoff
   {
@@ -116,7 +118,7 @@ namespace fsci::coupler::internal
     Clock::time_point         spin_until = Clock::now() + spin_time;
     std::chrono::microseconds sleep{100};
 
-    static constexpr std::chrono::milliseconds spin_time{2};
+    static constexpr std::chrono::milliseconds spin_time{20};
   };
 
   /** Where a channel is, for the text of its PartnerErrors. */
