@@ -212,11 +212,23 @@ namespace fsci::coupler::internal
         throw std::runtime_error("coupler: identity without '" + key + "'");
       return found->second;
     };
+    const auto number = [&value](const std::string &key) {
+      const std::string text = value(key);
+      try
+        {
+          return std::stoull(text);
+        }
+      catch (const std::logic_error &)
+        {
+          throw std::runtime_error("coupler: identity with " + key + " '" +
+                                   text + "'");
+        }
+    };
     ProcessIdentity process;
-    process.pid         = std::stol(value("pid"));
+    process.pid         = static_cast<long>(number("pid"));
     process.host        = value("host");
-    process.start_ticks = std::stoull(value("start_ticks"));
-    process.session     = std::stoull(value("session"));
+    process.start_ticks = number("start_ticks");
+    process.session     = number("session");
     return process;
   }
 

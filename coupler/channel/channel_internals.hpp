@@ -47,7 +47,7 @@ namespace fsci::coupler::internal
 
   std::string
   format_identity(const ProcessIdentity &, const KeyValues &extra);
-  /** Throws std::runtime_error if a key of the identity is missing. */
+  /** Throws std::runtime_error if a key is missing or not a number. */
   ProcessIdentity
   parse_identity(const KeyValues &);
 

@@ -486,10 +486,17 @@ namespace fsci::coupler::internal
           wait_for_file(port_path(state.options.partner),
                         deadline,
                         [](const KeyValues &values) {
-                          // A port file whose writer has exited is of an
-                          // earlier run.
-                          return values.count("port") != 0 &&
-                                 !is_gone(parse_identity(values));
+                          // A port file whose writer has exited, or that
+                          // this version cannot read, is of an earlier run.
+                          try
+                            {
+                              return values.count("port") != 0 &&
+                                     !is_gone(parse_identity(values));
+                            }
+                          catch (const std::runtime_error &)
+                            {
+                              return false;
+                            }
                         });
         partner   = parse_identity(port_values);
         port_name = port_values.at("port");
