@@ -31,3 +31,8 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/solid_dealii/CMakeLists.txt)
   add_subdirectory(solid_dealii)
 endif()
+# The solid side of a coupled run (fsci-coupled-solid) needs both the coupler
+# and the deal.II solid.
+if(TARGET fsci_solid)
+  add_subdirectory(coupler/solid_driver)
+endif()

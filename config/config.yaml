@@ -13,6 +13,9 @@ tools:
   # ${FSCI_BUILD_DIR} is the build directory (`build` unless make says otherwise).
   fsci_transfer: ${FSCI_BUILD_DIR}/transfer_lib/cli/fsci-transfer
   fsci_solid: ${FSCI_BUILD_DIR}/solid_dealii/fsci-solid
+  # The solid of a coupled run and the coupler (fluid: fictitiousDomainFoam below).
+  fsci_coupled_solid: ${FSCI_BUILD_DIR}/coupler/solid_driver/fsci-coupled-solid
+  ompi_server: /usr/bin/ompi-server
   blockmesh: /usr/bin/blockMesh
   openfoam_project_dir: /usr/share/openfoam
   # Debian's OpenFOAM applications (pimpleFoam, decomposePar, foamToVTK, gmshToFoam, ...).

@@ -7,9 +7,11 @@
 #include "solid_dealii/nonlinear_elasticity_solver.h"
 #include "solid_dealii/parameters.h"
 #include "solid_dealii/point_probes.h"
+#include "solid_dealii/run_summary.h"
 #include "solid_dealii/solid_model.h"
 
 #include <array>
+#include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <stdexcept>
 
@@ -31,6 +33,21 @@ namespace fsci::solid
     virtual const std::vector<double> &
     reference_positions() const = 0;
 
+    virtual const std::vector<std::int64_t> &
+    global_node_ids() const = 0;
+
+    virtual std::size_t
+    n_global_nodes() const = 0;
+
+    virtual unsigned int
+    nodes_per_cell() const = 0;
+
+    virtual std::vector<std::int64_t>
+    local_cell_nodes() const = 0;
+
+    virtual double
+    end_time() const = 0;
+
     virtual double
     time() const = 0;
 
@@ -41,8 +58,16 @@ namespace fsci::solid
     iterate(const std::vector<double> &nodal_forces,
             const std::vector<double> &nodal_heat) = 0;
 
+    virtual NodalState
+    accepted_state() const = 0;
+
     virtual void
     accept_time_step() = 0;
+
+    virtual void
+    write_summary(const std::string                   &unstable_reason,
+                  const std::map<std::string, double> &values,
+                  double                               wall_time_seconds) = 0;
   };
 
 
@@ -79,6 +104,7 @@ namespace fsci::solid
         elasticity.solve();
         step_start      = elasticity.state();
         step_start_heat = heat.locally_owned_temperature();
+        summary.record_step(0., elasticity.last_newton_iteration_count());
         external_forces =
           VectorType(elasticity.locally_owned_dofs(), model.communicator);
         external_heat =
@@ -102,6 +128,47 @@ namespace fsci::solid
       reference_positions() const override
       {
         return positions;
+      }
+
+      const std::vector<std::int64_t> &
+      global_node_ids() const override
+      {
+        return node_ids;
+      }
+
+      std::size_t
+      n_global_nodes() const override
+      {
+        return heat.dof_handler().n_dofs();
+      }
+
+      unsigned int
+      nodes_per_cell() const override
+      {
+        return GeometryInfo<dim>::vertices_per_cell;
+      }
+
+      std::vector<std::int64_t>
+      local_cell_nodes() const override
+      {
+        // deal.II numbers the vertices of a cell lexicographically (x
+        // fastest); gmsh walks each face around.
+        static const std::array<unsigned int, 4> quadrilateral = {0, 1, 3, 2};
+        static const std::array<unsigned int, 8> hexahedron    = {
+          0, 1, 3, 2, 4, 5, 7, 6};
+        std::vector<std::int64_t> nodes;
+        for (const auto &cell : heat.dof_handler().active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (unsigned int v = 0; v < nodes_per_cell(); ++v)
+              nodes.push_back(cell->vertex_dof_index(
+                dim == 2 ? quadrilateral[v] : hexahedron[v], 0));
+        return nodes;
+      }
+
+      double
+      end_time() const override
+      {
+        return parameters->time.end_time;
       }
 
       double
@@ -159,29 +226,25 @@ namespace fsci::solid
             quasi_static_velocity = velocity;
           }
 
-        const VectorType &displacement =
-          elasticity.locally_owned_displacement();
-        const VectorType &velocity    = parameters->time.scheme == "newmark" ?
-                                          elasticity.state().velocity :
-                                          quasi_static_velocity;
-        const VectorType &temperature = heat.locally_owned_temperature();
-        NodalState        state;
-        state.positions.resize(dim * n_local_nodes());
-        state.velocities.resize(dim * n_local_nodes());
-        state.temperatures.resize(n_local_nodes());
-        for (std::size_t node = 0; node < n_local_nodes(); ++node)
-          {
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                const auto index = displacement_dofs[node][d];
-                state.positions[dim * node + d] =
-                  positions[dim * node + d] + displacement(index);
-                state.velocities[dim * node + d] = velocity(index);
-              }
-            state.temperatures[node] = temperature(temperature_dofs[node]);
-          }
         iterated = true;
-        return state;
+        return nodal_state(elasticity.locally_owned_displacement(),
+                           parameters->time.scheme == "newmark" ?
+                             elasticity.state().velocity :
+                             quasi_static_velocity,
+                           heat.locally_owned_temperature());
+      }
+
+      NodalState
+      accepted_state() const override
+      {
+        // Quasi-static: the difference quotient of the accepted step (zero
+        // before the first).
+        const bool quasi_static_motion =
+          parameters->time.scheme != "newmark" && step > 0;
+        return nodal_state(step_start.displacement,
+                           quasi_static_motion ? quasi_static_velocity :
+                                                 step_start.velocity,
+                           step_start_heat);
       }
 
       void
@@ -196,10 +259,54 @@ namespace fsci::solid
         step_start      = elasticity.state();
         step_start_heat = heat.locally_owned_temperature();
         iterated        = false;
+        summary.record_step(accepted_time,
+                            elasticity.last_newton_iteration_count());
         write_output();
       }
 
+      void
+      write_summary(const std::string                   &unstable_reason,
+                    const std::map<std::string, double> &values,
+                    const double wall_time_seconds) override
+      {
+        RunSummary written = summary;
+        if (!unstable_reason.empty())
+          written.set_unstable(unstable_reason);
+        for (const auto &[name, value] : values)
+          written.set_value(name, value);
+        written.set_value("displacement_dofs",
+                          elasticity.dof_handler().n_dofs());
+        written.set_wall_time(wall_time_seconds);
+        const OutputParameters &output = parameters->output;
+        written.write(output.directory + "/" + output.base_name +
+                        "_summary.json",
+                      model.communicator);
+      }
+
     private:
+      NodalState
+      nodal_state(const VectorType &displacement,
+                  const VectorType &velocity,
+                  const VectorType &temperature) const
+      {
+        NodalState state;
+        state.positions.resize(dim * n_local_nodes());
+        state.velocities.resize(dim * n_local_nodes());
+        state.temperatures.resize(n_local_nodes());
+        for (std::size_t node = 0; node < n_local_nodes(); ++node)
+          {
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const auto index = displacement_dofs[node][d];
+                state.positions[dim * node + d] =
+                  positions[dim * node + d] + displacement(index);
+                state.velocities[dim * node + d] = velocity(index);
+              }
+            state.temperatures[node] = temperature(temperature_dofs[node]);
+          }
+        return state;
+      }
+
       /**
        * The local nodes: vertices whose degrees of freedom this rank owns
        * (both DoFHandlers give a vertex to the same rank), in the order of
@@ -230,6 +337,7 @@ namespace fsci::solid
                                    &heat.dof_handler());
                 temperature_dofs.push_back(
                   temperature_cell->vertex_dof_index(v, 0));
+                node_ids.push_back(temperature_dofs.back());
                 for (unsigned int d = 0; d < dim; ++d)
                   positions.push_back(cell->vertex(v)[d]);
               }
@@ -267,7 +375,10 @@ namespace fsci::solid
 
       std::vector<std::array<types::global_dof_index, dim>> displacement_dofs;
       std::vector<types::global_dof_index>                  temperature_dofs;
-      std::vector<double>                                   positions;
+      // temperature_dofs as the coupler's global node numbers.
+      std::vector<std::int64_t> node_ids;
+      std::vector<double>       positions;
+      RunSummary                summary;
 
       typename ElasticitySolver<dim>::State step_start;
       VectorType                            step_start_heat;
@@ -279,6 +390,21 @@ namespace fsci::solid
       bool                                  iterated      = false;
     };
   } // namespace
+
+
+  struct SolidMpiSession::Implementation
+  {
+    Implementation(int &argc, char **&argv)
+        : session(argc, argv, 1)
+    {}
+    Utilities::MPI::MPI_InitFinalize session;
+  };
+
+  SolidMpiSession::SolidMpiSession(int &argc, char **&argv)
+      : implementation(std::make_unique<Implementation>(argc, argv))
+  {}
+
+  SolidMpiSession::~SolidMpiSession() = default;
 
 
   SolidCoupling::SolidCoupling(const std::string &parameter_file,
@@ -313,6 +439,36 @@ namespace fsci::solid
     return implementation->reference_positions();
   }
 
+  const std::vector<std::int64_t> &
+  SolidCoupling::global_node_ids() const
+  {
+    return implementation->global_node_ids();
+  }
+
+  std::size_t
+  SolidCoupling::n_global_nodes() const
+  {
+    return implementation->n_global_nodes();
+  }
+
+  unsigned int
+  SolidCoupling::nodes_per_cell() const
+  {
+    return implementation->nodes_per_cell();
+  }
+
+  std::vector<std::int64_t>
+  SolidCoupling::local_cell_nodes() const
+  {
+    return implementation->local_cell_nodes();
+  }
+
+  double
+  SolidCoupling::end_time() const
+  {
+    return implementation->end_time();
+  }
+
   double
   SolidCoupling::time() const
   {
@@ -332,9 +488,23 @@ namespace fsci::solid
     return implementation->iterate(nodal_forces, nodal_heat);
   }
 
+  NodalState
+  SolidCoupling::accepted_state() const
+  {
+    return implementation->accepted_state();
+  }
+
   void
   SolidCoupling::accept_time_step()
   {
     implementation->accept_time_step();
+  }
+
+  void
+  SolidCoupling::write_summary(const std::string &unstable_reason,
+                               const std::map<std::string, double> &values,
+                               const double wall_time_seconds)
+  {
+    implementation->write_summary(unstable_reason, values, wall_time_seconds);
   }
 } // namespace fsci::solid

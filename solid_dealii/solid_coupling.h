@@ -2,6 +2,8 @@
 #define FSCI_SOLID_SOLID_COUPLING_H
 
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <mpi.h>
 #include <string>
@@ -9,6 +11,25 @@
 
 namespace fsci::solid
 {
+  /**
+   * MPI and the libraries the solid needs with it (p4est, PETSc), started
+   * and ended as deal.II's MPI_InitFinalize does, for a program that drives
+   * SolidCoupling without deal.II headers of its own. One per program.
+   */
+  class SolidMpiSession
+  {
+  public:
+    SolidMpiSession(int &argc, char **&argv);
+    ~SolidMpiSession();
+    SolidMpiSession(const SolidMpiSession &) = delete;
+    SolidMpiSession &
+    operator=(const SolidMpiSession &) = delete;
+
+  private:
+    struct Implementation;
+    std::unique_ptr<Implementation> implementation;
+  };
+
   /** Per local node: dim positions, dim velocities, one temperature. */
   struct NodalState
   {
@@ -44,6 +65,33 @@ namespace fsci::solid
     const std::vector<double> &
     reference_positions() const;
 
+    /**
+     * The global number of every local node (0 <= id < n_global_nodes()),
+     * unique over the ranks: the rank's part of the node order the coupler
+     * uses for the whole solid. It depends on the number of ranks.
+     */
+    const std::vector<std::int64_t> &
+    global_node_ids() const;
+
+    std::size_t
+    n_global_nodes() const;
+
+    /** 4 (quadrilaterals, 2D) or 8 (hexahedra, 3D). */
+    unsigned int
+    nodes_per_cell() const;
+
+    /**
+     * The locally owned cells by their nodes' global numbers,
+     * nodes_per_cell() each, in gmsh's (and transfer_lib's) node order:
+     * counter-clockwise for a quadrilateral, bottom then top face for a
+     * hexahedron.
+     */
+    std::vector<std::int64_t>
+    local_cell_nodes() const;
+
+    double
+    end_time() const;
+
     /** The time of the last accepted step (0 at the start). */
     double
     time() const;
@@ -62,9 +110,27 @@ namespace fsci::solid
     iterate(const std::vector<double> &nodal_forces,
             const std::vector<double> &nodal_heat);
 
+    /**
+     * The state of the last accepted step (at t = 0 the equilibrium of the
+     * loads at t = 0, at rest): what the coupler hands the fluid first.
+     */
+    NodalState
+    accepted_state() const;
+
     /** The last iterate becomes the start of the next step; writes output. */
     void
     accept_time_step();
+
+    /**
+     * Writes <Output/Directory>/<Output/Base name>_summary.json (the run
+     * summary of fsci-solid, see run_summary.h) for the accepted steps: an
+     * empty `unstable_reason` is a stable run. `values` are added to the
+     * summary's values (the coupler's figures). Collective.
+     */
+    void
+    write_summary(const std::string                   &unstable_reason,
+                  const std::map<std::string, double> &values,
+                  double                               wall_time_seconds);
 
     class Implementation;
 

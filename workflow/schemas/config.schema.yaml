@@ -13,8 +13,8 @@ properties:
   tools:
     type: object
     additionalProperties: false
-    required: [fsci_transfer, fsci_solid, blockmesh, openfoam_project_dir, openfoam_bin_dir,
-               openfoam_user_lib_dir, openfoam_user_bin_dir]
+    required: [fsci_transfer, fsci_solid, fsci_coupled_solid, ompi_server, blockmesh,
+               openfoam_project_dir, openfoam_bin_dir, openfoam_user_lib_dir, openfoam_user_bin_dir]
     properties:
       fsci_transfer:
         description: the transfer_lib command line tool (relative to the working directory or absolute)
@@ -22,6 +22,14 @@ properties:
         minLength: 1
       fsci_solid:
         description: the deal.II solid application
+        type: string
+        minLength: 1
+      fsci_coupled_solid:
+        description: the solid side of a coupled run, with the coupler's Picard loop
+        type: string
+        minLength: 1
+      ompi_server:
+        description: Open MPI's name server, which coupled runs over MPI ports need
         type: string
         minLength: 1
       openfoam_bin_dir:

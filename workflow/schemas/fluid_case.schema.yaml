@@ -84,6 +84,18 @@ properties:
   bodies:
     type: array
     items: {$ref: "#/$defs/body"}
+  coupled_solid:
+    description: >
+      The deformable solid of a coupled run (workflow/scripts/coupled_case.py): fvOptions
+      `solid` (momentum, and `solidHeat` for the temperature with `heat: true`) with
+      `coupledSolid yes`, whose mesh, motion and temperatures come from fsci-coupled-solid over
+      the channel of system/couplingProperties. Needs solver fictitiousDomainFoam.
+    type: object
+    additionalProperties: false
+    properties:
+      penalty_factor: {$ref: "#/$defs/positive_number"}
+      heat: {description: "exchange temperatures and heat with the solid (needs heat)", type: boolean}
+      temperature_penalty_factor: {$ref: "#/$defs/positive_number"}
   heat:
     description: >
       The temperature equation of fictitiousDomainFoam (solver fictitiousDomainFoam),

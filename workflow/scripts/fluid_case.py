@@ -36,6 +36,8 @@ TEMPLATES = {2: REPOSITORY / "openfoam_cases" / "cases" / "channel_2d",
              3: REPOSITORY / "openfoam_cases" / "cases" / "box_3d"}
 SPEC_SCHEMA = REPOSITORY / "workflow" / "schemas" / "fluid_case.schema.yaml"
 LIBRARY = "libfictitiousDomain.so"
+# The fvOption (and postProcessing folder) of a coupled run's deformable solid.
+COUPLED_SOLID = "solid"
 
 BOX_PATCHES = {2: ("xmin", "xmax", "ymin", "ymax"),
                3: ("xmin", "xmax", "ymin", "ymax", "zmin", "zmax")}
@@ -99,6 +101,16 @@ def normalise_spec(spec: dict) -> dict:
     names = [body["name"] for body in spec["bodies"]]
     if len(set(names)) != len(names):
         raise _spec_error("bodies", f"body names must differ: {names}")
+    coupled = spec.get("coupled_solid")
+    if coupled is not None:
+        coupled.setdefault("penalty_factor", 1.0)
+        coupled.setdefault("heat", False)
+        if spec["solver"] != "fictitiousDomainFoam":
+            raise _spec_error("solver", "a coupled solid needs fictitiousDomainFoam")
+        if coupled["heat"] and not spec.get("heat"):
+            raise _spec_error("coupled_solid.heat", "exchanging heat with the solid needs heat")
+        if COUPLED_SOLID in names:
+            raise _spec_error("bodies", f"'{COUPLED_SOLID}' is the coupled solid's name")
 
     if mesh["generator"] == "blockMesh":
         for axis in range(3):
@@ -133,7 +145,7 @@ def normalise_spec(spec: dict) -> dict:
     if not any(b["kind"] == "inlet" for b in spec["boundaries"].values()) and not spec.get("drive"):
         if not any(b.get("velocity") for b in spec["boundaries"].values()) and not any(
             body.get("motion") or body["foam_entries"] for body in spec["bodies"]
-        ):
+        ) and coupled is None and not spec.get("heat"):
             raise _spec_error("drive", "nothing drives the flow: no inlet, drive, moving wall or body")
 
     timing = spec["time"]
@@ -285,6 +297,19 @@ def _fv_options(spec: dict, library_dir: Path) -> str:
             if "temperature_penalty_factor" in body:
                 lines.append(f"    penaltyFactor   {float(body['temperature_penalty_factor'])!r};")
             entries.append(f"{body['name']}Heat\n{{\n" + "\n".join(lines) + "\n}\n")
+    coupled = spec.get("coupled_solid")
+    if coupled is not None:
+        entries.append(
+            f"{COUPLED_SOLID}\n{{\n    type            fictitiousDomainSource;\n"
+            "    coupledSolid    yes;\n"
+            f"    penaltyFactor   {float(coupled['penalty_factor'])!r};\n"
+            f"    rho             {float(spec['fluid']['rho'])!r};\n}}\n")
+        if coupled["heat"]:
+            penalty = (f"    penaltyFactor   {float(coupled['temperature_penalty_factor'])!r};\n"
+                       if "temperature_penalty_factor" in coupled else "")
+            entries.append(
+                f"{COUPLED_SOLID}Heat\n{{\n    type            fictitiousDomainTemperatureSource;\n"
+                f"    coupledSolid    yes;\n{penalty}}}\n")
     entries.append(spec["foam_fv_options"])
     return "\n".join(entry for entry in entries if entry)
 
@@ -712,7 +737,7 @@ def _write_initial_fields(case_dir: Path, spec: dict, face_centres: dict[str, np
     velocity.write_text(text)
 
 
-def _mesh(case_dir: Path, spec: dict, environment: dict, timeout: float, log,
+def mesh_case(case_dir: Path, spec: dict, environment: dict, timeout: float, log,
           logs: dict) -> tuple[float, np.ndarray]:
     """Meshes the case; writes 0/ and constant/cellCentres.npy. Returns (seconds, centres)."""
     start = time.perf_counter()
@@ -779,7 +804,7 @@ def set_patch_types(case_dir: Path, boundaries: dict) -> None:
     path.write_text(text)
 
 
-def _solver_command(spec: dict, tools: dict, ranks: int) -> list[str]:
+def solver_command(spec: dict, tools: dict, ranks: int) -> list[str]:
     if spec["solver"] == "pimpleFoam":
         solver = str(Path(tools["openfoam_bin_dir"]) / "pimpleFoam")
     else:
@@ -835,12 +860,12 @@ def run_case(spec: dict, case_dir, tools: dict, ranks: int, timeout: float, log)
         if (spec["bodies"] or spec["solver"] != "pimpleFoam") and not library.is_file():
             raise StepFailed(f"library not found: {library} (run make build, or set "
                              "tools.openfoam_user_lib_dir)")
-        solver = _solver_command(spec, tools, ranks)
+        solver = solver_command(spec, tools, ranks)
         solver_path = Path(solver[0] if ranks == 1 else solver[-2])
         if not solver_path.is_file():
             raise StepFailed(f"solver not found: {solver_path} (set tools.openfoam_bin_dir or "
                              "tools.openfoam_user_bin_dir)")
-        wall["mesh"], centres = _mesh(case_dir, spec, environment, remaining(), log, logs)
+        wall["mesh"], centres = mesh_case(case_dir, spec, environment, remaining(), log, logs)
         metrics["cells"] = len(centres)
         print(f"mesh: {len(centres)} cells", file=log, flush=True)
         if ranks > 1:

@@ -1,4 +1,5 @@
 #include "fictitiousDomainMesh.H"
+#include "coupled_solid_endpoint.hpp"
 
 #include "emptyPolyPatch.H"
 #include "volFields.H"
@@ -196,6 +197,31 @@ Foam::scalar Foam::fv::fictitiousDomainTransportCoefficient
 }
 
 
+namespace
+{
+    // The body on the fluid cells of `mesh` at the current time.
+    std::unique_ptr<fsci::fluid::FictitiousDomainBody> bodyOnFluidCells
+    (
+        const Foam::fvMesh& mesh,
+        const fsci::transfer::FiniteElementMesh& body,
+        fsci::fluid::RigidMotion motion,
+        const Foam::word& optionName
+    )
+    {
+        return std::make_unique<fsci::fluid::FictitiousDomainBody>
+        (
+            body,
+            std::move(motion),
+            Foam::fv::fictitiousDomainFluidCells(mesh, optionName),
+            std::vector<double>(mesh.V().begin(), mesh.V().end()),
+            Foam::fv::fictitiousDomainCellCentres(mesh),
+            mesh.time().value(),
+            1
+        );
+    }
+}
+
+
 std::unique_ptr<fsci::fluid::FictitiousDomainBody>
 Foam::fv::fictitiousDomainBody
 (
@@ -214,22 +240,72 @@ Foam::fv::fictitiousDomainBody
           ? fsci::transfer::io::read_gmsh(bodyMeshFile)
           : fsci::transfer::io::read_gmsh(bodyMeshFile, int(physicalGroup));
 
-        return std::make_unique<fsci::fluid::FictitiousDomainBody>
-        (
-            gmsh.mesh,
-            std::move(motion),
-            fictitiousDomainFluidCells(mesh, optionName),
-            std::vector<double>(mesh.V().begin(), mesh.V().end()),
-            fictitiousDomainCellCentres(mesh),
-            mesh.time().value(),
-            1
-        );
+        return bodyOnFluidCells(mesh, gmsh.mesh, std::move(motion), optionName);
     }
     catch (const fsci::transfer::InputError& error)
     {
         FatalIOErrorInFunction(coeffs)
             << "fvOption " << optionName << ", bodyMesh " << bodyMeshFile
             << ": " << error.what() << exit(FatalIOError);
+    }
+    return nullptr;
+}
+
+
+bool Foam::fv::fictitiousDomainIsCoupled
+(
+    const dictionary& coeffs,
+    const word& optionName
+)
+{
+    if (!coeffs.lookupOrDefault<bool>("coupledSolid", false))
+    {
+        return false;
+    }
+    if (!fsci::fluid::CoupledSolidEndpoint::active())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "fvOption " << optionName << ": coupledSolid needs"
+            << " fictitiousDomainFoam with system/couplingProperties (the"
+            << " coupled solid's channel)" << exit(FatalIOError);
+    }
+    for (const word keyword : {"bodyMesh", "motion", "physicalGroup"})
+    {
+        if (coeffs.found(keyword))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "fvOption " << optionName << ": '" << keyword
+                << "' does not go with coupledSolid (the solid's mesh and"
+                << " motion come from the coupler)" << exit(FatalIOError);
+        }
+    }
+    return true;
+}
+
+
+std::unique_ptr<fsci::fluid::FictitiousDomainBody>
+Foam::fv::fictitiousDomainCoupledBody
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs,
+    const word& optionName
+)
+{
+    try
+    {
+        return bodyOnFluidCells
+        (
+            mesh,
+            fsci::fluid::CoupledSolidEndpoint::active()->solid_mesh(),
+            fsci::fluid::RigidMotion(),
+            optionName
+        );
+    }
+    catch (const fsci::transfer::InputError& error)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "fvOption " << optionName << ", coupled solid: "
+            << error.what() << exit(FatalIOError);
     }
     return nullptr;
 }
@@ -302,7 +378,8 @@ Foam::fv::fictitiousDomainOverlapCheck::fictitiousDomainOverlapCheck
     optionName_(optionName),
     bodyMeshFile_(bodyMeshFile),
     initialOverlap_(returnReduce(body.overlap_measure(), sumOp<scalar>())),
-    fullyInside_(initialOverlap_ >= (1 - 1e-9)*body.body_measure())
+    initialMeasure_(body.body_measure()),
+    fullyInside_(initialOverlap_ >= (1 - 1e-9)*initialMeasure_)
 {
     if (!(initialOverlap_ > 0))
     {
@@ -322,7 +399,14 @@ void Foam::fv::fictitiousDomainOverlapCheck::check
 {
     const scalar overlap =
         returnReduce(body.overlap_measure(), sumOp<scalar>());
-    if (fullyInside_ ? overlap < (1 - 1e-9)*initialOverlap_ : !(overlap > 0))
+    // As fractions of the body's measure, which a deforming body changes.
+    const scalar coveredFraction = overlap/body.body_measure();
+    if
+    (
+        fullyInside_
+      ? coveredFraction < (1 - 1e-9)*initialOverlap_/initialMeasure_
+      : !(overlap > 0)
+    )
     {
         FatalErrorInFunction
             << "fvOption " << optionName_ << ": the body " << bodyMeshFile_

@@ -71,12 +71,15 @@ scalar fictitiousDomainTransportCoefficient
 // body fully inside then (overlap >= (1 - 1e-9) of its measure) has left
 // when the overlap drops below (1 - 1e-9) of the initial one; a body only
 // partly inside (a wall slab longer than the channel) has left when the
-// overlap is zero. Both are fatal errors naming the option, the file and t.
+// overlap is zero. Overlaps are taken as fractions of the body's measure,
+// which a deforming (coupled) body changes. Both are fatal errors naming the
+// option, the file and t.
 class fictitiousDomainOverlapCheck
 {
     word optionName_;
     fileName bodyMeshFile_;
     scalar initialOverlap_;
+    scalar initialMeasure_;
     bool fullyInside_;
 
 public:
@@ -116,6 +119,26 @@ std::unique_ptr<::fsci::fluid::FictitiousDomainBody> fictitiousDomainBody
     const fileName& bodyMeshFile,
     const label physicalGroup,
     ::fsci::fluid::RigidMotion motion
+);
+
+// `coupledSolid yes;` in `coeffs`: the body is the coupled solid of
+// fictitiousDomainFoam's coupler (coupled_solid_endpoint.hpp), not a mesh file,
+// and it has no `motion` (the solid moves it). A coupled option in a solver
+// without a coupling (no system/couplingProperties), or with a `bodyMesh` or a
+// `motion`, is a fatal IO error naming the option.
+bool fictitiousDomainIsCoupled
+(
+    const dictionary& coeffs,
+    const word& optionName
+);
+
+// The coupled solid's reference mesh on the fluid cells of `mesh`, and the
+// endpoint it is attached to (the caller attaches its hooks).
+std::unique_ptr<::fsci::fluid::FictitiousDomainBody> fictitiousDomainCoupledBody
+(
+    const fvMesh& mesh,
+    const dictionary& coeffs,
+    const word& optionName
 );
 
 // rho*Cp of constant/transportProperties when both are there (the heat of

@@ -1,5 +1,6 @@
 #include "fictitiousDomainSource.H"
 #include "fictitiousDomainMesh.H"
+#include "coupled_solid_endpoint.hpp"
 
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
@@ -50,6 +51,7 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
 )
 :
     option(sourceName, modelType, dict, mesh),
+    coupled_(false),
     bodyMeshFile_(),
     physicalGroup_(-1),
     penaltyFactor_(1),
@@ -94,11 +96,13 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
     (
         mesh_, name_, "nu", "kinematic viscosity"
     );
-    body_ = fictitiousDomainBody
-    (
-        mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_,
-        fictitiousDomainMotion(coeffs_, name_)
-    );
+    body_ = coupled_
+      ? fictitiousDomainCoupledBody(mesh_, coeffs_, name_)
+      : fictitiousDomainBody
+        (
+            mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_,
+            fictitiousDomainMotion(coeffs_, name_)
+        );
 
     const Time& time = mesh_.time();
     overlapCheck_.reset
@@ -124,10 +128,81 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
         "rotation_x,rotation_y,rotation_z"
     );
 
+    if (coupled_)
+    {
+        attachToCoupler();
+    }
+
     Info<< incrIndent << indent << "- body " << bodyMeshFile_
         << ": covered volume " << gSum(chi_.primitiveField()*mesh_.V().field())
         << ", penalty factor " << penaltyFactor_
-        << (body_->is_fixed() ? ", fixed" : ", moving") << decrIndent << endl;
+        << (coupled_ ? ", coupled" : body_->is_fixed() ? ", fixed" : ", moving")
+        << decrIndent << endl;
+}
+
+
+void Foam::fv::fictitiousDomainSource::attachToCoupler()
+{
+    fsci::fluid::CoupledBodyHooks hooks;
+    hooks.apply_state =
+        [this]
+        (
+            const std::vector<double>& positions,
+            const std::vector<double>& velocities,
+            const std::vector<double>&
+        )
+        {
+            try
+            {
+                body_->set_nodal_state(positions, velocities);
+            }
+            catch (const fsci::transfer::InputError& error)
+            {
+                FatalErrorInFunction
+                    << "fvOption " << name_ << ", coupled solid at t = "
+                    << mesh_.time().value() << ": " << error.what()
+                    << exit(FatalError);
+            }
+            overlapCheck_->check(*body_, mesh_.time().value());
+            copyCellData();
+        };
+    hooks.add_reaction =
+        [this](fsci::fluid::CoupledReactionContribution& share)
+        {
+            const volVectorField& U =
+                mesh_.lookupObject<volVectorField>(fieldNames_[0]);
+            const fsci::fluid::NodalReaction reaction = body_->nodal_reaction
+            (
+                reinterpret_cast<const double*>(U.primitiveField().cdata()),
+                body_->penalty
+                (
+                    penaltyFactor_, mesh_.time().deltaTValue(), viscosity_
+                )
+            );
+            for (std::size_t i = 0; i < share.forces.size(); ++i)
+            {
+                share.forces[i] += rho_*reaction.forces[i];
+            }
+            for (direction d = 0; d < vector::nComponents; ++d)
+            {
+                share.source_total[d] += rho_*reaction.source_total[d];
+            }
+            share.covered_volume += body_->overlap_measure();
+        };
+    hooks.restore_step_start =
+        [this]()
+        {
+            // multiplier_ keeps the value of the step's start as its old time.
+            body_->set_multiplier
+            (
+                reinterpret_cast<const double*>
+                (
+                    multiplier_.oldTime().primitiveField().cdata()
+                )
+            );
+            copyCellData();
+        };
+    fsci::fluid::CoupledSolidEndpoint::active()->attach(std::move(hooks));
 }
 
 
@@ -356,7 +431,10 @@ bool Foam::fv::fictitiousDomainSource::read(const dictionary& dict)
     fieldNames_ = coeffs_.lookupOrDefault<wordList>("fields", wordList(1, "U"));
     applied_.setSize(fieldNames_.size(), false);
 
-    bodyMeshFile_ = fictitiousDomainBodyMeshFile(mesh_, coeffs_);
+    coupled_ = fictitiousDomainIsCoupled(coeffs_, name_);
+    bodyMeshFile_ = coupled_
+      ? fileName("coupledSolid")
+      : fictitiousDomainBodyMeshFile(mesh_, coeffs_);
     physicalGroup_ = coeffs_.lookupOrDefault<label>("physicalGroup", -1);
 
     penaltyFactor_ =

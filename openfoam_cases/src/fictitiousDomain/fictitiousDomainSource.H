@@ -65,7 +65,11 @@ Usage
     {
         type            fictitiousDomainSource;
         fields          (U);                // optional, default (U)
-        bodyMesh        "constant/walls.msh";   // relative to the case
+        bodyMesh        "constant/walls.msh";   // relative to the case, or
+    // coupledSolid yes;                // the coupled solid instead (in
+                                        // fictitiousDomainFoam with
+                                        // system/couplingProperties: no
+                                        // bodyMesh, motion, physicalGroup)
         physicalGroup   1;                  // optional: only this group
         penaltyFactor   1;                  // optional, default 1
         rho             1000;               // optional, default 1: force
@@ -124,6 +128,8 @@ class fictitiousDomainSource
     public option
 {
     // Read from the dictionary.
+    // The body is the coupler's solid (coupledSolid yes), not a mesh file.
+    bool coupled_;
     fileName bodyMeshFile_;
     // Physical group of the body's cells in the gmsh file, -1 for all cells.
     label physicalGroup_;
@@ -175,6 +181,9 @@ class fictitiousDomainSource
 
     // chi_, forceDensity_ and multiplier_ from the body's current data.
     void copyCellData();
+
+    // A coupled body: the solid's nodal state in, its nodal forces out.
+    void attachToCoupler();
 
 public:
 

@@ -1,4 +1,5 @@
 #include "fictitiousDomainTemperatureSource.H"
+#include "coupled_solid_endpoint.hpp"
 
 #include "addToRunTimeSelectionTable.H"
 #include "fvMatrices.H"
@@ -30,6 +31,7 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
 )
 :
     option(sourceName, modelType, dict, mesh),
+    coupled_(false),
     bodyMeshFile_(),
     physicalGroup_(-1),
     bodyTemperature_(),
@@ -67,11 +69,13 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
         mesh_, name_, "DT", "thermal diffusivity"
     );
     heatCapacity_ = fictitiousDomainHeatCapacity(mesh_);
-    body_ = fictitiousDomainBody
-    (
-        mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_,
-        fictitiousDomainMotion(coeffs_, name_)
-    );
+    body_ = coupled_
+      ? fictitiousDomainCoupledBody(mesh_, coeffs_, name_)
+      : fictitiousDomainBody
+        (
+            mesh_, coeffs_, name_, bodyMeshFile_, physicalGroup_,
+            fictitiousDomainMotion(coeffs_, name_)
+        );
     const Time& time = mesh_.time();
     overlapCheck_.reset
     (
@@ -80,7 +84,16 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
             *body_, name_, bodyMeshFile_, time.value()
         )
     );
-    body_->set_uniform_temperature(bodyTemperature_->value(time.value()));
+    if (coupled_)
+    {
+        // The solid's temperatures come with its first state.
+        nodalTemperatureGiven_ = true;
+        attachToCoupler();
+    }
+    else
+    {
+        body_->set_uniform_temperature(bodyTemperature_->value(time.value()));
+    }
 
     fictitiousDomainCopyCoveredFraction(*body_, chi_);
     heatFlowFile_ = fictitiousDomainOutputFile
@@ -90,9 +103,66 @@ Foam::fv::fictitiousDomainTemperatureSource::fictitiousDomainTemperatureSource
 
     Info<< incrIndent << indent << "- body " << bodyMeshFile_
         << ": covered volume " << gSum(chi_.primitiveField()*mesh_.V().field())
-        << ", temperature " << bodyTemperature_->value(time.value())
-        << ", penalty factor " << penaltyFactor_
-        << (body_->is_fixed() ? ", fixed" : ", moving") << decrIndent << endl;
+        << ", temperature ";
+    if (coupled_)
+    {
+        Info<< "of the coupled solid";
+    }
+    else
+    {
+        Info<< bodyTemperature_->value(time.value());
+    }
+    Info<< ", penalty factor " << penaltyFactor_
+        << (coupled_ ? ", coupled" : body_->is_fixed() ? ", fixed" : ", moving")
+        << decrIndent << endl;
+}
+
+
+void Foam::fv::fictitiousDomainTemperatureSource::attachToCoupler()
+{
+    fsci::fluid::CoupledBodyHooks hooks;
+    hooks.apply_state =
+        [this]
+        (
+            const std::vector<double>& positions,
+            const std::vector<double>& velocities,
+            const std::vector<double>& temperatures
+        )
+        {
+            try
+            {
+                body_->set_nodal_state(positions, velocities);
+            }
+            catch (const fsci::transfer::InputError& error)
+            {
+                FatalErrorInFunction
+                    << "fvOption " << name_ << ", coupled solid at t = "
+                    << mesh_.time().value() << ": " << error.what()
+                    << exit(FatalError);
+            }
+            setNodalTemperature(temperatures);
+            overlapCheck_->check(*body_, mesh_.time().value());
+            fictitiousDomainCopyCoveredFraction(*body_, chi_);
+        };
+    hooks.add_reaction =
+        [this](fsci::fluid::CoupledReactionContribution& share)
+        {
+            const volScalarField& T =
+                mesh_.lookupObject<volScalarField>(fieldNames_[0]);
+            const std::vector<double> heat = body_->nodal_heat
+            (
+                T.primitiveField().cdata(),
+                body_->penalty
+                (
+                    penaltyFactor_, mesh_.time().deltaTValue(), diffusivity_
+                )
+            );
+            for (std::size_t i = 0; i < share.heat.size(); ++i)
+            {
+                share.heat[i] += heatCapacity_*heat[i];
+            }
+        };
+    fsci::fluid::CoupledSolidEndpoint::active()->attach(std::move(hooks));
 }
 
 
@@ -236,15 +306,28 @@ bool Foam::fv::fictitiousDomainTemperatureSource::read(const dictionary& dict)
     fieldNames_ = coeffs_.lookupOrDefault<wordList>("fields", wordList(1, "T"));
     applied_.setSize(fieldNames_.size(), false);
 
-    bodyMeshFile_ = fictitiousDomainBodyMeshFile(mesh_, coeffs_);
+    coupled_ = fictitiousDomainIsCoupled(coeffs_, name_);
+    bodyMeshFile_ = coupled_
+      ? fileName("coupledSolid")
+      : fictitiousDomainBodyMeshFile(mesh_, coeffs_);
     physicalGroup_ = coeffs_.lookupOrDefault<label>("physicalGroup", -1);
-    if (!coeffs_.found("temperature"))
+    if (coupled_ && coeffs_.found("temperature"))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "fvOption " << name_ << ": 'temperature' does not go with "
+            << "coupledSolid (the solid's temperatures come from the coupler)"
+            << exit(FatalIOError);
+    }
+    if (!coupled_ && !coeffs_.found("temperature"))
     {
         FatalIOErrorInFunction(coeffs_)
             << "Entry 'temperature' (the body's temperature, a Function1 of "
             << "time) not found in fvOption " << name_ << exit(FatalIOError);
     }
-    bodyTemperature_ = Function1<scalar>::New("temperature", coeffs_);
+    if (!coupled_)
+    {
+        bodyTemperature_ = Function1<scalar>::New("temperature", coeffs_);
+    }
 
     penaltyFactor_ =
         fictitiousDomainPositiveEntry(coeffs_, name_, "penaltyFactor", 1e6);

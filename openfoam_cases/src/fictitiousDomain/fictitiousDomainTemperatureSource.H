@@ -93,6 +93,9 @@ class fictitiousDomainTemperatureSource
     public option
 {
     // Read from the dictionary.
+    // The body is the coupler's solid (coupledSolid yes): its nodal
+    // temperatures come from the solid, its heat goes back to it.
+    bool coupled_;
     fileName bodyMeshFile_;
     // Physical group of the body's cells in the gmsh file, -1 for all cells.
     label physicalGroup_;
@@ -159,6 +162,10 @@ public:
     // The coupler's entry: one temperature per node of the body mesh (K),
     // used from now on instead of `temperature`.
     void setNodalTemperature(std::vector<double> temperature);
+
+    // A coupled body: the solid's nodal state and temperatures in, its nodal
+    // heat out.
+    void attachToCoupler();
 
     // Kinematic energy equation (divided by rho c).
     virtual void addSup(fvMatrix<scalar>& eqn, const label fieldi);

@@ -439,6 +439,10 @@ namespace fsci::fluid
         std::to_string(expected) + " nodal coordinates");
     coupled_nodal_velocity = std::move(velocities);
     projection->update_points(positions);
+    // A deformed body's measure changes (compression, and at second order
+    // shear): the measure of the body as it is now.
+    measure =
+      projection->overlap_measure() + projection->uncovered_source_measure();
     recompute_cell_data(positions);
   }
 
@@ -524,6 +528,50 @@ namespace fsci::fluid
           reaction.torque[d] += moment[d];
       }
     return reaction;
+  }
+
+  NodalReaction
+  FictitiousDomainBody::nodal_reaction(const double              *fluid_velocity,
+                                       const std::vector<double> &penalty) const
+  {
+    NodalReaction reaction;
+    // lambda' per unit volume of the overlap: B^T integrates it over the
+    // overlap against each node's basis function.
+    std::vector<double> updated_density(lambda.size(), 0.0);
+    for (std::size_t c = 0; c < chi.size(); ++c)
+      {
+        if (chi[c] == 0.0)
+          continue;
+        updated_multiplier(c, fluid_velocity, penalty, &updated_density[3 * c]);
+        for (int d = 0; d < 3; ++d)
+          {
+            const double source =
+              penalty[c] * chi[c] * solid_cell_velocity[3 * c + d] -
+              chi[c] * lambda[3 * c + d] -
+              penalty[c] * chi[c] * fluid_velocity[3 * c + d];
+            reaction.source_total[d] -= measures[c] * source;
+          }
+      }
+    const std::vector<double> forces =
+      projection->integrate_density(updated_density, 3);
+    const int dim = reference_body.dim;
+    reaction.forces.resize(dim * reference_body.n_nodes());
+    for (transfer::Index node = 0; node < reference_body.n_nodes(); ++node)
+      for (int d = 0; d < dim; ++d)
+        reaction.forces[dim * node + d] = forces[3 * node + d];
+    return reaction;
+  }
+
+  std::vector<double>
+  FictitiousDomainBody::nodal_heat(const double              *fluid_temperature,
+                                   const std::vector<double> &penalty) const
+  {
+    std::vector<double> density(chi.size(), 0.0);
+    for (std::size_t c = 0; c < chi.size(); ++c)
+      if (chi[c] > 0.0)
+        density[c] =
+          -penalty[c] * (solid_cell_temperature[c] - fluid_temperature[c]);
+    return projection->integrate_density(density, 1);
   }
 
   void

@@ -129,6 +129,20 @@ namespace fsci::fluid
     double largest_violation = 0; // max |u - u_s| over the covered cells
   };
 
+  // What a coupled solid receives from the fluid in one Picard iteration.
+  struct NodalReaction
+  {
+    // B^T lambda' with lambda' the multiplier after the Uzawa step with this
+    // velocity: the force per node (dim per node of the body mesh,
+    // kinematic: times rho for newtons; per unit depth in 2D), the
+    // conservative transpose of the force density chi lambda'.
+    std::vector<double> forces;
+    // -sum_c |c| S_c, S_c = r chi u_s - chi lambda - r chi u the momentum
+    // source of the fluid with this velocity (|c| the cell's area in 2D):
+    // what the forces must sum to, computed from the source, not from B.
+    Vector source_total{};
+  };
+
   class FictitiousDomainBody
   {
   public:
@@ -184,6 +198,18 @@ namespace fsci::fluid
     ConstraintReaction
     reaction_after_update(const double              *fluid_velocity,
                           const std::vector<double> &penalty) const;
+    // The forces on the solid's nodes after the Uzawa step with this
+    // velocity, and the fluid source they balance (see NodalReaction).
+    NodalReaction
+    nodal_reaction(const double              *fluid_velocity,
+                   const std::vector<double> &penalty) const;
+    // The heat that the fluid gives each node of the solid:
+    // -B^T (r (T_s - T)), the transpose of the penalty's heat into the
+    // fluid (kinematic: times rho c for watts; per unit depth in 2D). Its
+    // sum is -penalty_heat_flow() divided by the thickness in 2D.
+    std::vector<double>
+    nodal_heat(const double              *fluid_temperature,
+               const std::vector<double> &penalty) const;
     // Overwrites the multiplier (3 components per cell), e.g. with the one a
     // restarted run reads from its start time; zero in uncovered cells.
     void
@@ -264,7 +290,8 @@ namespace fsci::fluid
     // Measure of the overlap of the body and these fluid cells (area in 2D).
     double
     overlap_measure() const;
-    // Measure of the whole body (area in 2D), wherever it is.
+    // Measure of the whole body (area in 2D), wherever it is, as it is now
+    // (a coupled solid's changes with its deformation).
     double
     body_measure() const
     {

@@ -41,6 +41,9 @@ Description
 #include "fvOptions.H"
 #include "sigFpe.H"
 #include "stabilityMonitor.H"
+#include "coupled_solid_endpoint.hpp"
+
+#include <chrono>
 
 int main(int argc, char *argv[])
 {
@@ -59,6 +62,7 @@ int main(int argc, char *argv[])
     #include "createPimpleControl.H"
     #include "createTimeControls.H"
     #include "initContinuityErrs.H"
+    #include "createCoupling.H"
     #include "createFields.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
@@ -80,10 +84,43 @@ int main(int argc, char *argv[])
     // NaN must reach the stability check instead of aborting the run.
     sigFpe::unset();
 
+    using CouplingEvent = fsci::fluid::CoupledSolidEndpoint::Event;
+    CouplingEvent couplingEvent = CouplingEvent::new_step;
+    if (coupling)
+    {
+        if (!coupling->has_bodies())
+        {
+            coupling->refuse("fluid: no fvOption has coupledSolid yes");
+            FatalErrorInFunction
+                << "coupled solid: system/couplingProperties is given but no"
+                << " fvOption has 'coupledSolid yes'" << exit(FatalError);
+        }
+        // A failed step tells the solid why before the fluid exits.
+        stability.onFailure
+        (
+            [&coupling](const std::string& reason)
+            {
+                coupling->refuse("fluid unstable: " + reason);
+            }
+        );
+        coupling->ready();
+        couplingEvent = coupling->receive();
+    }
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
     {
+        if (coupling && couplingEvent == CouplingEvent::end)
+        {
+            // The solid ended the run before this step: it failed to start
+            // its step, or was lost.
+            stability.fail
+            (
+                runTime, "coupled solid: " + coupling->end_reason(), false
+            );
+        }
+
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
@@ -92,6 +129,28 @@ int main(int argc, char *argv[])
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // One pass without a coupled solid; with one, one pass per Picard
+        // iteration of the coupler, until it starts the next step or ends.
+        do
+        {
+        const auto passStart = std::chrono::steady_clock::now();
+        if (coupling)
+        {
+            Info<< "Coupling iteration " << coupling->iteration() << endl;
+            if (coupling->iteration() > 0)
+            {
+                // Each Picard iteration solves the step from its start (the
+                // bodies restore their multipliers when the state arrives).
+                U == U.oldTime();
+                p == p.oldTime();
+                phi = phi.oldTime();
+                if (solveTemperature)
+                {
+                    temperature.ref() == temperature->oldTime();
+                }
+            }
+        }
 
         while (pimple.loop())
         {
@@ -130,11 +189,47 @@ int main(int argc, char *argv[])
             }
         }
 
+        if (coupling)
+        {
+            coupling->send_reaction
+            (
+                std::chrono::duration<double>
+                (
+                    std::chrono::steady_clock::now() - passStart
+                ).count()
+            );
+            Info<< "Coupling: force conservation defect "
+                << coupling->last_force_defect() << nl << endl;
+            couplingEvent = coupling->receive();
+        }
+        } while (coupling && couplingEvent == CouplingEvent::iterate);
+
+        if
+        (
+            coupling
+         && couplingEvent == CouplingEvent::end
+         && !coupling->end_reason().empty()
+        )
+        {
+            // The solid stopped the run in this step: keep the last
+            // accepted one.
+            stability.fail
+            (
+                runTime, "coupled solid: " + coupling->end_reason(), false
+            );
+        }
+
         stability.stopIfUnstable(runTime, U, p, temperatureField);
 
         runTime.write();
 
         runTime.printExecutionTime(Info);
+
+        if (coupling && couplingEvent == CouplingEvent::end)
+        {
+            // The solid accepted its last step.
+            break;
+        }
     }
 
     Info<< "End\n" << endl;

@@ -41,6 +41,8 @@ Description
 #include "fvCFD.H"
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 namespace Foam
 {
@@ -59,6 +61,8 @@ class stabilityMonitor
     // The time step that reached it, for its uniform/time.
     scalar lastGoodDeltaT_;
     bool lastGoodWritten_;
+
+    std::function<void(const std::string&)> failureHook_;
 
     static scalar optionalLimit
     (
@@ -279,10 +283,27 @@ public:
         return string();
     }
 
-    // Keeps the last good state, reports and exits with code 3 (every rank:
-    // the checks are reduced).
-    void fail(Time& runTime, const string& reason) const
+    // Called with the reason before a failed run exits (the coupled solid
+    // is told why).
+    void onFailure(std::function<void(const std::string&)> hook)
     {
+        failureHook_ = std::move(hook);
+    }
+
+    // Keeps the last good state, reports and exits with code 3 (every rank:
+    // the checks are reduced, or the caller's decision is collective).
+    // `tellPartner` false: the failure came from the partner.
+    void fail
+    (
+        Time& runTime,
+        const string& reason,
+        const bool tellPartner = true
+    ) const
+    {
+        if (tellPartner && failureHook_)
+        {
+            failureHook_(reason);
+        }
         const word failedTime = runTime.timeName();
         if (!lastGoodWritten_)
         {

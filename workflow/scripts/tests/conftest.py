@@ -62,6 +62,15 @@ def openfoam_tools() -> dict:
     }
 
 
+@pytest.fixture(scope="session")
+def coupled_tools(openfoam_tools) -> dict:
+    """openfoam_tools and the solid side of a coupled run, fsci-coupled-solid (a missing
+    program is a failure, not a skip)."""
+    program = BUILD_DIR / "coupler" / "solid_driver" / "fsci-coupled-solid"
+    assert program.is_file(), f"{program} does not exist: run 'make build' first"
+    return dict(openfoam_tools, fsci_coupled_solid=str(program))
+
+
 @pytest.fixture
 def write_case_metrics():
     """Writes each case's metrics as <directory>/<case>.json; returns the paths."""

@@ -96,8 +96,9 @@ def test_config_errors_name_the_key(repository, config_schema):
     config["tools"]["gmsh"] = "/usr/bin/gmsh"
     assert errors_of(config, config_schema) == [
         "key 'threads.transfer': 0 is less than the minimum of 1",
-        "key 'tools.gmsh': unknown key (allowed: blockmesh, fsci_solid, fsci_transfer, "
-        "openfoam_bin_dir, openfoam_project_dir, openfoam_user_bin_dir, openfoam_user_lib_dir)",
+        "key 'tools.gmsh': unknown key (allowed: blockmesh, fsci_coupled_solid, fsci_solid, "
+        "fsci_transfer, ompi_server, openfoam_bin_dir, openfoam_project_dir, "
+        "openfoam_user_bin_dir, openfoam_user_lib_dir)",
     ]
 
 
