@@ -63,11 +63,12 @@ studies: build
 	$(SNAKEMAKE) all_studies
 
 # Figures, not a timed test: results/bench/transfer.jsonl, results/bench/solid.jsonl,
-# results/bench/fluid.jsonl and tables.
+# results/bench/fluid.jsonl, results/bench/coupled.jsonl and tables.
 bench: build
 	bash transfer_lib/bench/run_bench.sh $(BUILD_DIR)
 	bash solid_dealii/bench/run_bench.sh $(BUILD_DIR)
 	bash openfoam_cases/bench/run_bench.sh $(BUILD_DIR)
+	bash coupler/bench/run_bench.sh $(BUILD_DIR)
 
 clean:
 	bash scripts/build-openfoam.sh clean

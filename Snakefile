@@ -54,6 +54,7 @@ include: "workflow/rules/meshes.smk"
 include: "workflow/rules/transfer.smk"
 include: "workflow/rules/fluid.smk"
 include: "workflow/rules/solid.smk"
+include: "workflow/rules/coupled.smk"
 
 
 rule all:

@@ -32,54 +32,210 @@ def couette_layer_reference(parameters: dict) -> dict:
 
 def couette_layer_scene(parameters: dict, cells_across: int, coupling: dict) -> dict:
     """The scene at `cells_across` fluid cells over the channel height; the solid's cells are
-    of the fluid's size, and its nodes lie between the fluid's (non-matching meshes)."""
+    of the fluid's size, and its nodes lie between the fluid's (non-matching meshes). With
+    parameters dim = 3 (and a `width`) the channel is periodic in z too and the layer ends a
+    gap short of those ends as well (a 3D scene for the benchmark; the closed form holds only
+    where the ends are far)."""
+    dim = parameters.get("dim", 2)
     length, height = parameters["length"], parameters["height"]
     thickness = parameters["layer_thickness"]
     fluid, solid = parameters["fluid"], parameters["solid"]
     cell = height / cells_across
-    cells_along = round(length / height * cells_across)
     gap = GAP_CELLS * cell
-    solid_along = round((length - 2 * gap) / cell) - 1
-    solid_across = max(2, round(thickness / cell))
+    extents = [length, height] + ([parameters["width"]] if dim == 3 else [])
+    fluid_cells = [round(extent / cell) for extent in extents]
+    solid_cells = [round((extent - 2 * gap) / cell) - 1 for extent in extents]
+    solid_cells[1] = max(2, round(thickness / cell))
+    lower = [gap, 0.0, gap][:dim]
+    upper = [length - gap, thickness, extents[-1] - gap][:dim]
     # The time step at a fixed viscous number nu dt / h^2 (the fluid's stability), and an
     # end time of `diffusion_times` viscous times of the fluid gap.
     time_step = parameters["viscous_number"] * cell ** 2 / fluid["nu"]
-    end_time = parameters["diffusion_times"] * (height - thickness) ** 2 / fluid["nu"]
-    steps = max(1, math.ceil(end_time / time_step))
+    end_time = (parameters["end_time"] if "end_time" in parameters
+                else parameters["diffusion_times"] * (height - thickness) ** 2 / fluid["nu"])
+    steps = max(1, math.ceil(end_time / time_step - 1e-9))
     end_time = steps * time_step
-    write_interval = steps
+    boundaries = {"xmin": {"kind": "cyclic"}, "xmax": {"kind": "cyclic"}, "ymin": {"kind": "wall"},
+                  "ymax": {"kind": "wall", "velocity": [parameters["wall_velocity"], 0.0, 0.0]}}
+    if dim == 3:
+        boundaries.update(zmin={"kind": "cyclic"}, zmax={"kind": "cyclic"})
     fluid_spec = {
-        "dim": 2,
+        "dim": dim,
         "mesh": {"generator": "blockMesh", "lower": [0.0, 0.0, 0.0],
-                 "upper": [length, height, cell], "cells": [cells_along, cells_across, 1]},
-        "boundaries": {"xmin": {"kind": "cyclic"}, "xmax": {"kind": "cyclic"},
-                       "ymin": {"kind": "wall"},
-                       "ymax": {"kind": "wall", "velocity": [parameters["wall_velocity"], 0.0, 0.0]}},
+                 "upper": [length, height, extents[2] if dim == 3 else cell],
+                 "cells": fluid_cells + ([] if dim == 3 else [1])},
+        "boundaries": boundaries,
         "fluid": {"nu": fluid["nu"], "rho": fluid["rho"]},
-        "time": {"end_time": end_time, "delta_t": time_step, "write_interval": write_interval},
+        "time": {"end_time": end_time, "delta_t": time_step, "write_interval": steps},
     }
+    zero = "; ".join(["0"] * dim)
+    # Simple shear: the sides are free along x and held in the other directions.
+    sides = {"Mechanical type": "displacement", "Constrained components": "y" if dim == 2 else "y, z",
+             "Displacement": zero}
+    side_names = ["x_min", "x_max"] + (["z_min", "z_max"] if dim == 3 else [])
+    centre = [length / 2, None, extents[-1] / 2][:dim]
+
+    def probe(name: str, y: float) -> str:
+        return f"{name}: " + ", ".join(repr(y if value is None else value) for value in centre)
+
     solid_sections = {
-        "Mesh": {"Dimension": 2, "Source": "rectangle", "Lower corner": [gap, 0.0],
-                 "Upper corner": [length - gap, thickness],
-                 "Subdivisions": [solid_along, solid_across], "Global refinements": 0,
-                 "Polynomial degree": 1},
+        "Mesh": {"Dimension": dim, "Source": "rectangle", "Lower corner": lower, "Upper corner": upper,
+                 "Subdivisions": solid_cells, "Global refinements": 0, "Polynomial degree": 1},
         "Materials": {"Bodies": "solid", "solid": {
             "Material law": "linear elastic", "Young's modulus": float(solid["youngs_modulus"]),
             "Poisson's ratio": float(solid["poisson_ratio"]),
             # The excess density rho_s - rho_f: the fictitious fluid in the layer moves with it.
             "Density": float(solid["density"] - fluid["rho"]),
-            "Body force": "0; 0"}},
+            "Body force": zero}},
         "Boundary conditions": {
-            "Boundaries": "y_min, x_min, x_max",
-            "y_min": {"Mechanical type": "displacement", "Displacement": "0; 0"},
-            "x_min": {"Mechanical type": "displacement", "Constrained components": "y",
-                      "Displacement": "0; 0"},
-            "x_max": {"Mechanical type": "displacement", "Constrained components": "y",
-                      "Displacement": "0; 0"}},
+            "Boundaries": ", ".join(["y_min"] + side_names),
+            "y_min": {"Mechanical type": "displacement", "Displacement": zero},
+            **{name: dict(sides) for name in side_names}},
         "Time": {"Scheme": "quasi-static", "End time": end_time, "Time step": time_step},
         "Output": {"Base name": "solid", "Interval": steps,
-                   "Probes": f"surface: {length / 2!r}, {thickness!r}; "
-                             f"mid_height: {length / 2!r}, {thickness / 2!r}"},
+                   "Probes": f"{probe('surface', thickness)}; {probe('mid_height', thickness / 2)}"},
     }
     return {"fluid": fluid_spec, "solid": solid_sections,
             "coupling": {"velocity_scale": parameters["wall_velocity"], **coupling}}
+
+
+# --- conduction through a solid slab between two fluid layers at rest ----------------------
+#
+# A slab of thickness b from y = a to a + b across the whole periodic length of a channel of
+# height H, fluid at rest below and above it, the lower wall at T_hot and the upper at
+# T_cold. At steady state the heat flux is the series-resistance one,
+#   q = (T_hot - T_cold) / (a / k_f + b / k_s + (H - a - b) / k_f),
+# and the temperature is piecewise linear. The fictitious fluid in the slab conducts with k_f
+# beside the solid (its temperature is held at the solid's), so the solid carries the excess
+# conductivity k_s - k_f, as it carries the excess density (and the excess heat capacity
+# (rho c)_s - (rho c)_f, which only changes how the steady state is reached).
+
+
+def heated_solid_material(solid: dict, fluid: dict) -> dict:
+    """The solid's Materials section in a fluid with heat: the excess density, conductivity
+    and heat capacity over the fluid's (see above), linear elastic."""
+    excess_density = solid["rho"] - fluid["rho"]
+    excess_heat_capacity = solid["rho"] * solid["cp"] - fluid["rho"] * fluid["cp"]
+    if not (solid["k"] > fluid["k"] and excess_heat_capacity > 0 and excess_density > 0):
+        raise ValueError("the solid's k, rho c and rho must exceed the fluid's: it carries the excess")
+    return {"Material law": "linear elastic", "Young's modulus": float(solid["youngs_modulus"]),
+            "Poisson's ratio": float(solid.get("poisson_ratio", 0.3)), "Density": float(excess_density),
+            "Thermal expansion coefficient": float(solid.get("thermal_expansion", 0.0)),
+            "Thermal conductivity": float(solid["k"] - fluid["k"]),
+            "Specific heat capacity": float(excess_heat_capacity / excess_density),
+            "Body force": "0; 0"}
+
+
+def slab_conduction_reference(parameters: dict) -> dict:
+    height, below, slab = parameters["height"], parameters["below"], parameters["slab"]
+    fluid_k, solid_k = parameters["fluid"]["k"], parameters["solid"]["k"]
+    hot, cold = parameters["hot_temperature"], parameters["cold_temperature"]
+    resistance = below / fluid_k + slab / solid_k + (height - below - slab) / fluid_k
+    flux = (hot - cold) / resistance
+    return {"heat_flux": flux,
+            "lower_surface_temperature": hot - flux * below / fluid_k,
+            "mid_slab_temperature": hot - flux * (below / fluid_k + 0.5 * slab / solid_k),
+            "upper_surface_temperature": hot - flux * (below / fluid_k + slab / solid_k)}
+
+
+def slab_conduction_scene(parameters: dict, cells_across: int, coupling: dict) -> dict:
+    length, height = parameters["length"], parameters["height"]
+    below, slab = parameters["below"], parameters["slab"]
+    fluid, solid = parameters["fluid"], parameters["solid"]
+    cell = height / cells_across
+    time_step = parameters["time_step"]
+    steps = max(1, math.ceil(parameters["end_time"] / time_step))
+    end_time = steps * time_step
+    fluid_spec = {
+        "dim": 2,
+        "mesh": {"generator": "blockMesh", "lower": [0.0, 0.0, 0.0], "upper": [length, height, cell],
+                 "cells": [max(2, round(length / cell)), cells_across, 1]},
+        "boundaries": {"xmin": {"kind": "cyclic"}, "xmax": {"kind": "cyclic"},
+                       "ymin": {"kind": "wall", "temperature": parameters["hot_temperature"]},
+                       "ymax": {"kind": "wall", "temperature": parameters["cold_temperature"]}},
+        "fluid": {"nu": fluid["nu"], "rho": fluid["rho"]},
+        "heat": {"rho": fluid["rho"], "cp": fluid["cp"], "k": fluid["k"],
+                 "initial_temperature": parameters["cold_temperature"]},
+        "time": {"end_time": end_time, "delta_t": time_step, "write_interval": steps},
+    }
+    walls = {"Mechanical type": "displacement", "Displacement": "0; 0"}
+    solid_sections = {
+        "Mesh": {"Dimension": 2, "Source": "rectangle", "Lower corner": [0.0, below],
+                 "Upper corner": [length, below + slab],
+                 "Subdivisions": [max(2, round(length / cell)) + 1, max(2, round(slab / cell)) + 1],
+                 "Global refinements": 0, "Polynomial degree": 1},
+        "Materials": {"Bodies": "solid", "solid": heated_solid_material(solid, fluid)},
+        "Boundary conditions": {"Boundaries": "x_min, x_max, y_min, y_max",
+                                **{name: dict(walls) for name in ("x_min", "x_max", "y_min", "y_max")}},
+        "Time": {"Scheme": "quasi-static", "End time": end_time, "Time step": time_step},
+        "Heat": {"Enabled": True, "Transient": True,
+                 "Initial temperature": float(parameters["cold_temperature"]),
+                 "Reference temperature": float(parameters["cold_temperature"])},
+        "Output": {"Base name": "solid", "Interval": steps,
+                   "Probes": f"lower_surface: {length / 2!r}, {below!r}; "
+                             f"mid_slab: {length / 2!r}, {below + slab / 2!r}; "
+                             f"upper_surface: {length / 2!r}, {below + slab!r}"},
+    }
+    return {"fluid": fluid_spec, "solid": solid_sections,
+            "coupling": {"exchange_heat": True, "velocity_scale": 1.0,
+                         "temperature_scale": abs(parameters["hot_temperature"]
+                                                  - parameters["cold_temperature"]), **coupling}}
+
+
+# --- a solid heated through the fluid expands freely ----------------------------------------
+#
+# A square block in the middle of a periodic channel whose walls and fluid are at T_hot, the
+# block at T_cold, held only against rigid motion (rollers on its left and lower sides). The
+# fluid heats it to T_hot; then it is stress-free with the plane-strain free expansion
+# (1 + nu) alpha (T_hot - T_cold) in the plane (fsci-solid's 2D law), its right and upper
+# sides displaced by that strain times the side.
+
+
+def heated_block_reference(parameters: dict) -> dict:
+    solid = parameters["solid"]
+    strain = (1 + solid["poisson_ratio"]) * solid["thermal_expansion"] * (
+        parameters["hot_temperature"] - parameters["cold_temperature"])
+    return {"free_strain": strain, "side_displacement": strain * parameters["side"]}
+
+
+def heated_block_scene(parameters: dict, cells_across: int, coupling: dict) -> dict:
+    width, side = parameters["width"], parameters["side"]
+    fluid, solid = parameters["fluid"], parameters["solid"]
+    hot, cold = parameters["hot_temperature"], parameters["cold_temperature"]
+    cell = width / cells_across
+    time_step = parameters["time_step"]
+    steps = max(1, math.ceil(parameters["end_time"] / time_step))
+    end_time = steps * time_step
+    low = 0.5 * (width - side)
+    fluid_spec = {
+        "dim": 2,
+        "mesh": {"generator": "blockMesh", "lower": [0.0, 0.0, 0.0], "upper": [width, width, cell],
+                 "cells": [cells_across, cells_across, 1]},
+        "boundaries": {"xmin": {"kind": "cyclic"}, "xmax": {"kind": "cyclic"},
+                       "ymin": {"kind": "wall", "temperature": hot},
+                       "ymax": {"kind": "wall", "temperature": hot}},
+        "fluid": {"nu": fluid["nu"], "rho": fluid["rho"]},
+        "heat": {"rho": fluid["rho"], "cp": fluid["cp"], "k": fluid["k"], "initial_temperature": hot},
+        "time": {"end_time": end_time, "delta_t": time_step, "write_interval": steps},
+    }
+    subdivisions = max(2, round(side / cell)) + 1
+    solid_sections = {
+        "Mesh": {"Dimension": 2, "Source": "rectangle", "Lower corner": [low, low],
+                 "Upper corner": [low + side, low + side], "Subdivisions": [subdivisions, subdivisions],
+                 "Global refinements": 0, "Polynomial degree": 1},
+        "Materials": {"Bodies": "solid", "solid": heated_solid_material(solid, fluid)},
+        "Boundary conditions": {
+            "Boundaries": "x_min, y_min",
+            "x_min": {"Mechanical type": "displacement", "Constrained components": "x",
+                      "Displacement": "0; 0"},
+            "y_min": {"Mechanical type": "displacement", "Constrained components": "y",
+                      "Displacement": "0; 0"}},
+        "Time": {"Scheme": "quasi-static", "End time": end_time, "Time step": time_step},
+        "Heat": {"Enabled": True, "Transient": True, "Initial temperature": float(cold),
+                 "Reference temperature": float(cold)},
+        "Output": {"Base name": "solid", "Interval": steps,
+                   "Probes": f"corner: {low + side!r}, {low + side!r}; centre: {low + side / 2!r}, {low + side / 2!r}"},
+    }
+    return {"fluid": fluid_spec, "solid": solid_sections,
+            "coupling": {"exchange_heat": True, "velocity_scale": 1e-3,
+                         "temperature_scale": abs(hot - cold), **coupling}}

@@ -12,7 +12,8 @@ import fluid_case
 
 STYLE = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto}"
          "table{border-collapse:collapse;font-size:0.85em}td,th{border:1px solid #bbb;"
-         "padding:2px 6px;text-align:right}.bad{color:#b00;font-weight:bold}"
+         "padding:2px 6px;text-align:right}th{max-width:9em;overflow-wrap:anywhere}"
+         ".bad{color:#b00;font-weight:bold}"
          ".good{color:#070;font-weight:bold}")
 
 

@@ -130,6 +130,22 @@ Foam::fv::fictitiousDomainSource::fictitiousDomainSource
 
     if (coupled_)
     {
+        // A deformable solid is wholly in the fluid at the start: a part
+        // outside would get no force from it.
+        const scalar outside =
+            1 - returnReduce(body_->overlap_measure(), sumOp<scalar>())
+               /body_->body_measure();
+        if (outside > 1e-9)
+        {
+            const string reason =
+                "fvOption " + name_ + ": " + Foam::name(100*outside)
+              + " % of the coupled solid lies outside the fluid domain";
+            fsci::fluid::CoupledSolidEndpoint::active()->refuse
+            (
+                "fluid: " + reason
+            );
+            FatalErrorInFunction << reason.c_str() << exit(FatalError);
+        }
         attachToCoupler();
     }
 

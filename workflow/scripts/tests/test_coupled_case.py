@@ -3,6 +3,7 @@ fsci-coupled-solid, each started by its own command, joined over files or MPI po
 elastic layer in plane Couette flow (coupled_scenes.py) against its closed form."""
 
 import io
+import json
 import os
 import signal
 import time
@@ -145,3 +146,84 @@ def test_coupling_options_are_written_as_key_value_lines():
     assert "directory /x/exchange" in lines and "diagnostics /x/solid/coupling.csv" in lines
     assert "exchange_heat yes" in lines and "acceleration.scheme aitken" in lines
     assert "acceleration.initial_relaxation 0.25" in lines
+
+
+SLAB = {
+    "length": 0.04, "height": 0.1, "below": 0.03, "slab": 0.04,
+    "hot_temperature": 350.0, "cold_temperature": 300.0,
+    "fluid": {"nu": 1e-3, "rho": 1000.0, "cp": 1.0, "k": 1.0},
+    "solid": {"rho": 2000.0, "cp": 1.0, "k": 5.0, "youngs_modulus": 1e9},
+    # Diffusion time of the layers H^2 (rho c) / k = 10 s: steady to 1e-4 after 40 s.
+    "time_step": 0.5, "end_time": 40.0,
+}
+
+
+def test_heat_through_a_slab_between_fluid_layers_is_the_series_resistance(tmp_path, coupled_tools):
+    scene = coupled_scenes.slab_conduction_scene(SLAB, 20, COUPLING)
+    log = io.StringIO()
+    metrics = coupled_case.run_coupled_case(scene, tmp_path / "fluid", coupled_tools,
+                                            {"fluid": 1, "solid": 1}, 300, log)
+    assert metrics["stable"], metrics["reason"] + log.getvalue()
+    reference = coupled_scenes.slab_conduction_reference(SLAB)
+    lines = (tmp_path / "solid" / "solid_probes.csv").read_text().splitlines()
+    final = {line.split(",")[1]: float(line.split(",")[-1]) for line in lines[-3:]}
+    drop = SLAB["hot_temperature"] - SLAB["cold_temperature"]
+    # The slab's surfaces lie on fluid cell faces, where the cell-wise constraint puts the
+    # fluid's walls half a cell off: measured 0.93 % of the drop at 20 cells (1.8 % at 10,
+    # 0.47 % at 40: first order); the mid-plane is exact by symmetry (< 1e-4 K measured).
+    for probe in ("lower_surface", "upper_surface"):
+        assert abs(final[probe] - reference[f"{probe}_temperature"]) < 0.012 * drop, (probe, final, reference)
+    assert abs(final["mid_slab"] - reference["mid_slab_temperature"]) < 1e-3, final
+    rows = coupled_case.read_diagnostics(tmp_path / "solid" / "coupling.csv")
+    assert metrics["coupling"]["max_iterations_per_step"] <= 10, metrics["coupling"]
+    assert rows[-1]["verdict"] == "converged"
+
+
+def test_a_solid_partly_outside_the_fluid_is_refused(tmp_path, coupled_tools):
+    bad = scene(transport="files")
+    bad["solid"]["Mesh"]["Lower corner"][0] = -0.01
+    log = io.StringIO()
+    metrics = coupled_case.run_coupled_case(bad, tmp_path / "fluid", coupled_tools,
+                                            {"fluid": 1, "solid": 1}, 120, log)
+    assert metrics["solid"]["exit_code"] == 1, metrics
+    assert "lies outside the fluid domain" in metrics["reason"], metrics["reason"]
+
+
+BLOCK = {
+    "width": 0.1, "side": 0.04, "hot_temperature": 350.0, "cold_temperature": 300.0,
+    "fluid": {"nu": 1e-3, "rho": 1000.0, "cp": 1.0, "k": 1.0},
+    "solid": {"rho": 2000.0, "cp": 1.0, "k": 5.0, "youngs_modulus": 1e7, "poisson_ratio": 0.3,
+              "thermal_expansion": 1e-5},
+    "time_step": 0.5, "end_time": 30.0,
+}
+
+
+def test_a_solid_heated_through_the_fluid_expands_by_its_free_thermal_expansion(tmp_path, coupled_tools):
+    scene = coupled_scenes.heated_block_scene(BLOCK, 20, COUPLING)
+    log = io.StringIO()
+    metrics = coupled_case.run_coupled_case(scene, tmp_path / "fluid", coupled_tools,
+                                            {"fluid": 1, "solid": 1}, 300, log)
+    assert metrics["stable"], metrics["reason"] + log.getvalue()
+    reference = coupled_scenes.heated_block_reference(BLOCK)
+    probes = final_probes(tmp_path / "solid")
+    corner, centre = probes["corner"], probes["centre"]
+    assert corner[-1] == pytest.approx(BLOCK["hot_temperature"], abs=1e-3), corner
+    expected = reference["side_displacement"]
+    assert corner[1] == pytest.approx(expected, rel=1e-3) and corner[2] == pytest.approx(expected, rel=1e-3)
+    assert centre[1] == pytest.approx(expected / 2, rel=1e-3)
+
+
+def test_the_coupled_benchmark_runs_at_its_smallest_size(repository, coupled_tools):
+    """coupler/bench/run_bench.sh --smoke with the build the tests use: one tiny run, one
+    line with the fields the benchmark promises."""
+    import subprocess
+
+    build_dir = Path(coupled_tools["fsci_coupled_solid"]).parents[2]
+    completed = subprocess.run(["bash", str(repository / "coupler" / "bench" / "run_bench.sh"),
+                                str(build_dir), "--smoke"], capture_output=True, text=True, timeout=300)
+    assert completed.returncode == 0, completed.stdout + completed.stderr
+    line = json.loads((repository / "results" / "bench" / "coupled-smoke.jsonl").read_text())
+    for key in ("case", "dim", "fluid_cells", "solid_dofs", "scheme", "transport",
+                "iterations_per_step", "step_s", "fluid_s", "solid_s", "transfer_s", "exchange_s"):
+        assert key in line, key
+    assert line["stable"], line["reason"]

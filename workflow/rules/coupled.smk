@@ -1,0 +1,108 @@
+# Cases and reports of the coupled studies: one fluid (fictitiousDomainFoam) and one solid
+# (fsci-coupled-solid, with the coupler's Picard loop) per case, joined by the coupler.
+#
+# A coupled study kind registers itself with register_coupled_kind(kind, module): the module
+# of workflow/scripts has cases(study) -> case ids, scene(study, case) -> the scene of
+# workflow/scripts/coupled_case.py, and case_metrics(scene, case_dir, metrics, study) -> dict
+# (its keys join the case's metrics.json); the kind brings its report rule.
+import coupled_case  # noqa: E402 (workflow/scripts is on sys.path, see the Snakefile)
+import elastic_layer_couette  # noqa: E402
+
+COUPLED_KINDS = {}
+
+
+def register_coupled_kind(kind, module):
+    COUPLED_KINDS[kind] = module
+
+
+register_coupled_kind("elastic_layer_couette", elastic_layer_couette)
+
+COUPLED_STUDIES = sorted(name for name, study in STUDIES.items() if study["kind"] in COUPLED_KINDS)
+
+
+def coupled_module(study_name):
+    return COUPLED_KINDS[STUDIES[study_name]["kind"]]
+
+
+def coupled_cases(study_name):
+    return coupled_module(study_name).cases(STUDIES[study_name])
+
+
+def coupled_scene(wildcards):
+    if wildcards.case not in coupled_cases(wildcards.study):
+        raise WorkflowError(f"config/studies/{wildcards.study}.yaml declares no case {wildcards.case}")
+    try:
+        scene = coupled_module(wildcards.study).scene(STUDIES[wildcards.study], wildcards.case)
+        # A bad fluid spec stops the workflow before any case runs, naming the study.
+        fluid_case.normalise_spec({**scene["fluid"], "solver": "fictitiousDomainFoam",
+                                   "coupled_solid": {}})
+    except (ValueError, fluid_case.CaseSpecError) as error:
+        raise WorkflowError(f"config/studies/{wildcards.study}.yaml, case {wildcards.case}: {error}") from None
+    return scene
+
+
+def coupled_case_inputs(wildcards):
+    """The programs once they exist, so that a rebuild reruns the cases (missing ones are a
+    failed case, not a missing input that would stop the sweep)."""
+    programs = [config["tools"]["fsci_coupled_solid"],
+                str(Path(config["tools"]["openfoam_user_lib_dir"]) / "libfictitiousDomain.so")]
+    return [program for program in programs if Path(program).exists()]
+
+
+def coupled_study_metrics(wildcards):
+    return [f"results/{wildcards.study}/{case}/metrics.json" for case in coupled_cases(wildcards.study)]
+
+
+localrules:
+    elastic_layer_couette_report,
+
+
+rule coupled_case:
+    """One coupled case: the fluid on ranks.fluid ranks and the solid on ranks.solid ranks,
+    started together. A failing run is a case with stable: false and the reason, never a
+    failed job."""
+    input:
+        coupled_case_inputs,
+    output:
+        metrics="results/{study}/{case}/metrics.json",
+    wildcard_constraints:
+        study=one_of(COUPLED_STUDIES),
+    params:
+        scene=coupled_scene,
+        study=lambda wildcards: STUDIES[wildcards.study],
+        analysis=lambda wildcards: coupled_module(wildcards.study).__name__,
+        tools=config["tools"],
+        ranks=config["ranks"],
+        timeout=config["limits"]["fluid_timeout_seconds"],
+    log:
+        "results/{study}/logs/cases/{case}.log",
+    # Both programs' ranks are cores to the scheduler.
+    threads: config["ranks"]["fluid"] + config["ranks"]["solid"]
+    resources:
+        mem_mb=4000,
+        runtime=int(config["limits"]["fluid_timeout_seconds"] / 60) + 10,
+    script:
+        "../scripts/coupled_run_case.py"
+
+
+rule elastic_layer_couette_report:
+    """report.html (profiles against the closed form, errors against h and run time, the
+    coupler's iterations), summary.csv and the study-level metrics.json."""
+    input:
+        metrics=coupled_study_metrics,
+    output:
+        html="results/{study}/report.html",
+        csv="results/{study}/summary.csv",
+        metrics="results/{study}/metrics.json",
+    wildcard_constraints:
+        study=one_of(studies_of_kind("elastic_layer_couette")),
+    params:
+        study=lambda wildcards: STUDIES[wildcards.study],
+    log:
+        "results/{study}/logs/report.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/elastic_layer_couette_report.py"
