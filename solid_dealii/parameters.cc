@@ -137,9 +137,10 @@ namespace fsci::solid
                       Patterns::Double(-1., 0.5));
         add_parameter("Density",
                       body.density,
-                      "rho in kg/m^3.",
+                      "rho in kg/m^3. In a coupled run the excess rho_s - "
+                      "rho_f over the fluid's, which may be zero or negative.",
                       this->prm,
-                      Patterns::Double(0.));
+                      Patterns::Double());
         add_parameter("Thermal expansion coefficient",
                       body.thermal_expansion_coefficient,
                       "alpha, linear, in 1/K.",

@@ -363,9 +363,15 @@ namespace fsci::solid
                   "Poisson's ratio",
                   "must lie in (-1, 0.5) for the compressible law '" +
                     body.material_law + "'");
-        require(body.density > 0., "Density", "must be > 0");
+        // Zero or negative: the excess density of a coupled solid as light as
+        // or lighter than the fluid it is immersed in (fsci-coupled-solid).
+        require(std::isfinite(body.density), "Density", "must be finite");
         if (parameters.heat.enabled)
           {
+            require(body.density > 0.,
+                    "Density",
+                    "must be > 0 with Heat/Enabled = true (the heat capacity "
+                    "is Density times Specific heat capacity)");
             require(body.thermal_conductivity > 0.,
                     "Thermal conductivity",
                     "must be > 0 with Heat/Enabled = true");
