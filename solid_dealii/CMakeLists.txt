@@ -26,7 +26,8 @@ add_library(fsci_solid STATIC
   solid_coupling.cc
   point_probes.cc
   run_summary.cc
-  solution_errors.cc)
+  solution_errors.cc
+  mortar_contact.cc)
 add_library(fsci::solid ALIAS fsci_solid)
 
 # The element-level laws that need no mesh or MPI, in their own library so
@@ -36,7 +37,8 @@ add_library(fsci_solid_cell_laws STATIC
 target_include_directories(fsci_solid_cell_laws PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(fsci_solid_cell_laws PRIVATE -Wall -Wextra)
 deal_ii_setup_target(fsci_solid_cell_laws RELEASE)
-target_link_libraries(fsci_solid fsci_solid_cell_laws)
+# Contact: the dual mortar operator of transfer_lib/mortar.
+target_link_libraries(fsci_solid fsci_solid_cell_laws fsci_transfer)
 # Headers are included as "solid_dealii/<header>.h".
 target_include_directories(fsci_solid PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(fsci_solid PRIVATE -Wall -Wextra)

@@ -2,6 +2,7 @@
 
 #include "solid_dealii/input_error.h"
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <deal.II/numerics/data_out.h>
 #include <filesystem>
@@ -14,6 +15,23 @@ namespace fsci::solid
   FieldWriter<dim>::FieldWriter(const SolidModel<dim> &model)
       : model(model)
   {
+    // Created here, before anything is assembled, so that a directory that
+    // cannot exist is an input error and not a failure after the first
+    // solve; the probes and the run summary go to the same directory.
+    const OutputParameters &output = model.parameters.output;
+    std::string             failure;
+    if (Utilities::MPI::this_mpi_process(model.communicator) == 0)
+      {
+        std::error_code error;
+        std::filesystem::create_directories(output.directory, error);
+        if (error)
+          failure = error.message();
+      }
+    failure = Utilities::MPI::broadcast(model.communicator, failure, 0);
+    if (!failure.empty())
+      throw InputError("parameter file '" + model.parameters.file_name +
+                       "', entry 'Output/Directory': '" + output.directory +
+                       "' cannot be created: " + failure);
   }
 
 
@@ -36,16 +54,6 @@ namespace fsci::solid
     const HeatSolver<dim>                            &heat)
   {
     const OutputParameters &output = model.parameters.output;
-    if (Utilities::MPI::this_mpi_process(model.communicator) == 0)
-      {
-        std::error_code error;
-        std::filesystem::create_directories(output.directory, error);
-        if (error)
-          throw InputError("Output/Directory '" + output.directory +
-                           "' cannot be created: " + error.message());
-      }
-    MPI_Barrier(model.communicator);
-
     const std::vector<DataComponentInterpretation::DataComponentInterpretation>
       vector_field(dim,
                    DataComponentInterpretation::component_is_part_of_vector);

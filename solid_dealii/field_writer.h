@@ -21,6 +21,10 @@ namespace fsci::solid
   class FieldWriter
   {
   public:
+    /**
+     * Creates Output/Directory (a collective call); InputError naming the
+     * entry if it cannot be created.
+     */
     explicit FieldWriter(const SolidModel<dim> &model);
 
     void

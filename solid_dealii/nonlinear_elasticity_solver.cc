@@ -9,6 +9,9 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <limits>
 #include <sstream>
 
@@ -33,6 +36,9 @@ namespace fsci::solid
           throw InputError("parameter file '" + model.parameters.file_name +
                            "', " + error.what());
         }
+    if (model.has_contact())
+      mortar_contact = std::make_unique<MortarContact<dim>>(
+        model, this->displacement_dof_handler);
   }
 
 
@@ -43,7 +49,13 @@ namespace fsci::solid
   {
     AffineConstraints<double> &constraints = this->constraints;
     constraints.clear();
-    constraints.reinit(this->relevant_dofs);
+    IndexSet lines = this->relevant_dofs;
+    if (mortar_contact)
+      // Every rank holds every contact line, so that a line whose entries
+      // are master degrees of freedom of other ranks is closed the same way
+      // everywhere.
+      lines.add_indices(mortar_contact->surface_dofs());
+    constraints.reinit(lines);
     double gap = 0.;
     for (const auto &line : target.get_lines())
       {
@@ -60,8 +72,43 @@ namespace fsci::solid
           // A hanging node: the increment obeys it as the displacement does.
           constraints.add_entries(line.index, line.entries);
       }
+    if (mortar_contact)
+      mortar_contact->add_constraints(constraints, false);
     constraints.close();
     return Utilities::MPI::max(gap, this->model.communicator);
+  }
+
+
+  template <int dim>
+  void
+  NonlinearElasticitySolver<dim>::setup_contact_system()
+  {
+    const IndexSet &lines = this->constraints.get_local_lines();
+    homogeneous_constraints.clear();
+    homogeneous_constraints.reinit(lines);
+    homogeneous_constraints.merge(
+      homogeneous_dirichlet,
+      AffineConstraints<double>::MergeConflictBehavior::no_conflicts_allowed,
+      /*allow_different_local_lines=*/true);
+    mortar_contact->add_constraints(homogeneous_constraints, true);
+    homogeneous_constraints.close();
+
+    // The contact lines couple slave and master degrees of freedom that no
+    // cell couples: the pattern follows the active set. Its rows include
+    // the master degrees of freedom of other ranks.
+    DynamicSparsityPattern sparsity(lines);
+    DoFTools::make_sparsity_pattern(this->displacement_dof_handler,
+                                    sparsity,
+                                    this->constraints,
+                                    /*keep_constrained_dofs=*/false);
+    SparsityTools::distribute_sparsity_pattern(sparsity,
+                                               this->owned_dofs,
+                                               this->model.communicator,
+                                               lines);
+    this->system_matrix.reinit(this->owned_dofs,
+                               this->owned_dofs,
+                               sparsity,
+                               this->model.communicator);
   }
 
 
@@ -80,6 +127,8 @@ namespace fsci::solid
         this->system_rhs    = 0.;
       }
     residual = 0.;
+    if (mortar_contact)
+      unconstrained_residual = 0.;
 
     const QGauss<dim>                    quadrature(fe.degree + 1);
     const QGauss<dim - 1>                face_quadrature(fe.degree + 1);
@@ -172,9 +221,18 @@ namespace fsci::solid
           homogeneous_constraints.distribute_local_to_global(cell_rhs,
                                                              dof_indices,
                                                              residual);
+          if (mortar_contact)
+            homogeneous_dirichlet.distribute_local_to_global(
+              cell_rhs, dof_indices, unconstrained_residual);
         }
     this->add_external_forces(homogeneous_constraints, residual);
     residual.compress(VectorOperation::add);
+    if (mortar_contact)
+      {
+        this->add_external_forces(homogeneous_dirichlet,
+                                  unconstrained_residual);
+        unconstrained_residual.compress(VectorOperation::add);
+      }
     if (with_matrix)
       {
         this->add_external_forces(this->constraints, this->system_rhs);
@@ -206,9 +264,17 @@ namespace fsci::solid
 
     AffineConstraints<double> target;
     this->make_constraints(target, false);
-    this->make_constraints(homogeneous_constraints, true);
+    this->make_constraints(mortar_contact ? homogeneous_dirichlet :
+                                            homogeneous_constraints,
+                           true);
 
     residual.reinit(this->owned_dofs, communicator);
+    if (mortar_contact)
+      {
+        mortar_contact->start_solve();
+        if (unconstrained_residual.size() != this->owned_dofs.size())
+          unconstrained_residual.reinit(this->owned_dofs, communicator);
+      }
     VectorType increment(this->owned_dofs, communicator);
     VectorType trial(this->owned_dofs, communicator);
     VectorType ghosted_trial(this->owned_dofs,
@@ -223,11 +289,39 @@ namespace fsci::solid
 
     for (unsigned int iteration = 0;; ++iteration)
       {
-        const double gap               = make_increment_constraints(target);
+        // Contact: the mortar at the current displacement, and the active
+        // set from the pressures of the last residual.
+        unsigned int active_set_changes = 0;
+        if (mortar_contact)
+          try
+            {
+              mortar_contact->update_geometry(this->ghosted_displacement,
+                                              target);
+              active_set_changes =
+                mortar_contact->update_active_set(unconstrained_residual);
+            }
+          catch (const std::runtime_error &error)
+            {
+              std::ostringstream message;
+              message << "t = " << time << ", Newton iteration " << iteration
+                      << ": " << error.what();
+              throw NonlinearSolverFailure(message.str());
+            }
+        const double gap = make_increment_constraints(target);
+        if (mortar_contact)
+          setup_contact_system();
         const double displacement_norm = this->owned_displacement.l2_norm();
-        // Round-off of u + (g − u) is not a prescribed motion still to come.
+        // Round-off of u + (g − u) is not a prescribed motion still to come;
+        // nor is a contact gap below its tolerance, with the active set of
+        // the last iteration.
         const bool prescribed_reached =
-          gap <= 1e-14 * this->owned_displacement.linfty_norm();
+          gap <= 1e-14 * this->owned_displacement.linfty_norm() &&
+          (!mortar_contact ||
+           (active_set_changes == 0 &&
+            mortar_contact->max_active_gap() <=
+              mortar_contact->gap_tolerance(
+                this->owned_displacement.linfty_norm(),
+                settings.increment_tolerance)));
         const double residual_norm =
           assemble_newton_system(mass_coefficient,
                                  this->ghosted_displacement,
@@ -238,9 +332,14 @@ namespace fsci::solid
           residual_norm <= settings.absolute_residual_tolerance ||
           (iteration > 0 &&
            residual_norm <= settings.relative_residual_tolerance * reference);
+        // With contact, increments at the round-off of the mortar's
+        // positions count as converged: the gap of surfaces touching at rest
+        // is of that order and is reimposed at every iteration.
         const bool increment_converged =
           iteration == 0 ||
-          increment_norm <= settings.increment_tolerance * displacement_norm;
+          increment_norm <=
+            std::max(settings.increment_tolerance * displacement_norm,
+                     mortar_contact ? mortar_contact->round_off_length() : 0.);
         // The residual at the floor of the arithmetic, above the tolerances
         // for tiny loads (|P| has an absolute error of about 1e-16 μ however
         // small the strain): it stopped decreasing after a full Newton step
@@ -338,7 +437,10 @@ namespace fsci::solid
         increment_norm             = step_length * newton_step_norm;
         pcout << "  " << where.str() << ": step length " << step_length
               << ", |du| " << increment_norm << " m, " << linear_iterations
-              << " CG iterations" << std::endl;
+              << " CG iterations";
+        if (mortar_contact)
+          pcout << ", " << active_set_changes << " active-set changes";
+        pcout << std::endl;
       }
   }
 
@@ -448,7 +550,7 @@ namespace fsci::solid
   std::unique_ptr<ElasticitySolver<dim>>
   create_elasticity_solver(const SolidModel<dim> &model)
   {
-    if (model.has_finite_strain_law())
+    if (model.needs_newton())
       return std::make_unique<NonlinearElasticitySolver<dim>>(model);
     return std::make_unique<ElasticitySolver<dim>>(model);
   }

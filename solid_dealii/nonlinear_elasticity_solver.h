@@ -3,6 +3,7 @@
 
 #include "solid_dealii/elasticity_solver.h"
 #include "solid_dealii/finite_strain_cell_assembler.h"
+#include "solid_dealii/mortar_contact.h"
 
 #include <deal.II/base/conditional_ostream.h>
 #include <map>
@@ -116,17 +117,33 @@ namespace fsci::solid
       return all_newton_iterations;
     }
 
+    /** The contact of the model's pairs and planes; nullptr without. */
+    const MortarContact<dim> *
+    contact() const
+    {
+      return mortar_contact.get();
+    }
+
   private:
     /** Newton to the model time; mass_coefficient = c0 (0: quasi-static). */
     void
     newton(const double mass_coefficient);
 
     /**
-     * The Newton constraints: hanging nodes, and on prescribed degrees of
-     * freedom the increment g − u. Returns max |g − u| (all ranks).
+     * The Newton constraints: hanging nodes, on prescribed degrees of
+     * freedom the increment g − u, and the contact lines of the active set.
+     * Returns max |g − u| (all ranks).
      */
     double
     make_increment_constraints(const dealii::AffineConstraints<double> &target);
+
+    /**
+     * With contact, once per Newton iteration: the homogeneous constraints
+     * with the contact lines, and the matrix with the couplings of the
+     * slave and master degrees of freedom that they add.
+     */
+    void
+    setup_contact_system();
 
     /**
      * r(u) on the free degrees of freedom into `residual`, and with
@@ -143,7 +160,17 @@ namespace fsci::solid
              std::unique_ptr<FiniteStrainCellAssembler<dim>>>
                                       assemblers;
     dealii::AffineConstraints<double> homogeneous_constraints;
+    /** The prescribed and hanging-node lines only, homogeneous. */
+    dealii::AffineConstraints<double> homogeneous_dirichlet;
     VectorType                        residual;
+    /**
+     * With contact: r at the last evaluated displacement with only the
+     * prescribed degrees of freedom zeroed, whose slave rows are the contact
+     * forces (the pressures of the next active-set update). Kept across
+     * solves: at a step's first iteration it holds the last converged state.
+     */
+    VectorType                          unconstrained_residual;
+    std::unique_ptr<MortarContact<dim>> mortar_contact;
     std::vector<double>               residual_norms;
     dealii::ConditionalOStream        pcout;
     double                            assembly_time         = 0.;
@@ -152,9 +179,11 @@ namespace fsci::solid
   };
 
   /**
-   * The solver the model's laws need: ElasticitySolver if every body is
-   * linear elastic (the small-strain solver, unchanged), else
-   * NonlinearElasticitySolver.
+   * The solver the model needs: ElasticitySolver if every body is linear
+   * elastic and there is no contact (the small-strain solver, unchanged),
+   * else NonlinearElasticitySolver (with contact also for the linear law,
+   * geometrically linear, Newton converging in one iteration per active
+   * set).
    */
   template <int dim>
   std::unique_ptr<ElasticitySolver<dim>>

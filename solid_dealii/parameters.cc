@@ -370,6 +370,69 @@ namespace fsci::solid
   }
 
 
+  ContactParameters::ContactParameters(
+    const unsigned int              dimension,
+    const std::vector<std::string> &pair_names,
+    const std::vector<std::string> &plane_names)
+      : ParameterAcceptor("Contact")
+      , pair_names(pair_names)
+      , plane_names(plane_names)
+  {
+    add_parameter("Pairs",
+                  this->pair_names,
+                  "Names of the contact pairs, frictionless, each a "
+                  "subsection of the same name with a slave and a master "
+                  "boundary (of the same or of different bodies). Empty: no "
+                  "contact.");
+    add_parameter("Rigid planes",
+                  this->plane_names,
+                  "Names of rigid plane obstacles, each a subsection of the "
+                  "same name with the slave boundary that may touch it, a "
+                  "point of the plane and its normal.");
+    add_parameter("Complementarity parameter",
+                  complementarity_parameter,
+                  "c in Pa/m of the active-set test: a slave node is in "
+                  "contact when its pressure minus c times its gap is "
+                  "positive. 0: Young's modulus of the slave body over its "
+                  "mean boundary cell size.",
+                  this->prm,
+                  Patterns::Double(0.));
+    for (const auto &name : pair_names)
+      {
+        ContactPairParameters &pair = pairs[name];
+        enter_subsection(name);
+        add_parameter("Slave boundary",
+                      pair.slave_boundary,
+                      "The boundary (physical name) that carries the contact "
+                      "pressure, the finer side as a rule.");
+        add_parameter("Master boundary",
+                      pair.master_boundary,
+                      "The boundary (physical name) that the slave boundary "
+                      "may touch.");
+        leave_subsection();
+      }
+    for (const auto &name : plane_names)
+      {
+        RigidPlaneParameters &plane = planes[name];
+        plane.point.assign(dimension, 0.);
+        plane.normal.assign(dimension, 0.);
+        plane.normal.back() = 1.;
+        enter_subsection(name);
+        add_parameter("Slave boundary",
+                      plane.slave_boundary,
+                      "The boundary (physical name) that may touch the plane.");
+        add_parameter("Point",
+                      plane.point,
+                      "A point of the plane, one coordinate per dimension.");
+        add_parameter("Normal",
+                      plane.normal,
+                      "The normal of the plane, pointing out of the obstacle "
+                      "(towards the solid), one component per dimension.");
+        leave_subsection();
+      }
+  }
+
+
   OutputParameters::OutputParameters()
       : ParameterAcceptor("Output")
   {
@@ -392,10 +455,13 @@ namespace fsci::solid
   SolidParameters::SolidParameters(
     const unsigned int              dimension,
     const std::vector<std::string> &body_names,
-    const std::vector<std::string> &boundary_names)
+    const std::vector<std::string> &boundary_names,
+    const std::vector<std::string> &contact_pair_names,
+    const std::vector<std::string> &rigid_plane_names)
       : mesh(dimension)
       , materials(dimension, body_names)
       , boundary_conditions(dimension, boundary_names)
+      , contact(dimension, contact_pair_names, rigid_plane_names)
   {
   }
 
@@ -403,13 +469,28 @@ namespace fsci::solid
   std::unique_ptr<SolidParameters>
   read_parameters(const std::string &file_name)
   {
-    if (!std::ifstream(file_name))
+    std::ifstream file(file_name);
+    if (!file)
       throw InputError("cannot open the parameter file '" + file_name + "'");
+    // An empty file would run the defaults (one cell, into the working
+    // directory): almost certainly not what was meant.
+    bool        has_statement = false;
+    std::string line;
+    while (!has_statement && std::getline(file, line))
+      has_statement =
+        !dealii::Utilities::trim(line.substr(0, line.find('#'))).empty();
+    if (!has_statement)
+      throw InputError("parameter file '" + file_name +
+                       "' is empty (only blank lines and comments); run "
+                       "fsci-solid without arguments to write the "
+                       "documented defaults");
 
     // First pass: only the entries that decide which subsections exist.
     unsigned int             dimension = 2;
     std::vector<std::string> body_names{"solid"};
     std::vector<std::string> boundary_names;
+    std::vector<std::string> pair_names;
+    std::vector<std::string> plane_names;
     {
       dealii::ParameterHandler names;
       names.enter_subsection("Mesh");
@@ -420,6 +501,10 @@ namespace fsci::solid
       names.leave_subsection();
       names.enter_subsection("Boundary conditions");
       names.add_parameter("Boundaries", boundary_names);
+      names.leave_subsection();
+      names.enter_subsection("Contact");
+      names.add_parameter("Pairs", pair_names);
+      names.add_parameter("Rigid planes", plane_names);
       names.leave_subsection();
       try
         {
@@ -433,13 +518,20 @@ namespace fsci::solid
     }
     check_unique(body_names, "Materials/Bodies", file_name);
     check_unique(boundary_names, "Boundary conditions/Boundaries", file_name);
+    // Pairs and planes are subsections of the same section.
+    std::vector<std::string> contact_names = pair_names;
+    contact_names.insert(contact_names.end(),
+                         plane_names.begin(),
+                         plane_names.end());
+    check_unique(contact_names, "Contact/Pairs and Contact/Rigid planes",
+                 file_name);
 
     // Second pass: everything, strictly. The acceptors declare into the
     // global handler of ParameterAcceptor, so it must not hold the entries
     // (bound to dead objects) of an earlier read.
     ParameterAcceptor::prm.clear();
-    auto parameters =
-      std::make_unique<SolidParameters>(dimension, body_names, boundary_names);
+    auto parameters = std::make_unique<SolidParameters>(
+      dimension, body_names, boundary_names, pair_names, plane_names);
     try
       {
         ParameterAcceptor::initialize(file_name);

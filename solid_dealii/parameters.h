@@ -20,8 +20,8 @@ namespace fsci::solid
    * The bodies and boundaries are subsections keyed by the physical names of
    * the mesh. Their names must be known before the subsections can be
    * declared, so a parameter file is read twice: once for "Mesh/Dimension",
-   * "Materials/Bodies" and "Boundary conditions/Boundaries" only, then in full
-   * (read_parameters()).
+   * "Materials/Bodies", "Boundary conditions/Boundaries", "Contact/Pairs" and
+   * "Contact/Rigid planes" only, then in full (read_parameters()).
    */
 
   class MeshParameters : public dealii::ParameterAcceptor
@@ -164,6 +164,43 @@ namespace fsci::solid
   };
 
 
+  /** A contact pair: the slave boundary carries the multiplier. */
+  struct ContactPairParameters
+  {
+    std::string slave_boundary;
+    std::string master_boundary;
+  };
+
+  /** A rigid plane obstacle that a slave boundary may touch. */
+  struct RigidPlaneParameters
+  {
+    std::string         slave_boundary;
+    std::vector<double> point;
+    /** Points out of the obstacle, towards the solid. */
+    std::vector<double> normal;
+  };
+
+  /**
+   * Frictionless contact: pairs of boundaries (gmsh physical names, of the
+   * same or of different bodies) and rigid planes, each a subsection named
+   * in `Pairs` or `Rigid planes`.
+   */
+  class ContactParameters : public dealii::ParameterAcceptor
+  {
+  public:
+    ContactParameters(const unsigned int              dimension,
+                      const std::vector<std::string> &pair_names,
+                      const std::vector<std::string> &plane_names);
+
+    std::vector<std::string>                     pair_names;
+    std::map<std::string, ContactPairParameters> pairs;
+    std::vector<std::string>                     plane_names;
+    std::map<std::string, RigidPlaneParameters>  planes;
+    /** c of the active set test λ − c g > 0 in Pa/m; 0: E / h of the slave. */
+    double complementarity_parameter = 0.;
+  };
+
+
   class OutputParameters : public dealii::ParameterAcceptor
   {
   public:
@@ -186,7 +223,9 @@ namespace fsci::solid
   {
     SolidParameters(const unsigned int              dimension,
                     const std::vector<std::string> &body_names,
-                    const std::vector<std::string> &boundary_names);
+                    const std::vector<std::string> &boundary_names,
+                    const std::vector<std::string> &contact_pair_names = {},
+                    const std::vector<std::string> &rigid_plane_names  = {});
     SolidParameters(const SolidParameters &) = delete;
     SolidParameters &
     operator=(const SolidParameters &) = delete;
@@ -201,6 +240,7 @@ namespace fsci::solid
     HeatParameters            heat;
     LinearSolverParameters    linear_solver;
     NonlinearSolverParameters nonlinear_solver;
+    ContactParameters         contact;
     OutputParameters          output;
     VerificationParameters    verification;
   };

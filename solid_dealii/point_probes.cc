@@ -6,7 +6,6 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_tools.h>
-#include <filesystem>
 #include <fstream>
 
 namespace fsci::solid
@@ -16,21 +15,21 @@ namespace fsci::solid
   namespace
   {
     /**
-     * The locally owned cell around p and p in its reference coordinates,
-     * or an invalid iterator when this rank does not own it.
+     * The locally owned cell of `mesh` (a triangulation or a DoFHandler)
+     * around p and p in its reference coordinates, or an invalid iterator
+     * when this rank does not own it.
      */
-    template <int dim>
-    std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>
-    owned_cell_around(const DoFHandler<dim> &dof_handler, const Point<dim> &p)
+    template <int dim, typename MeshType>
+    auto
+    owned_cell_around(const MeshType &mesh, const Point<dim> &p)
     {
       const auto found =
-        GridTools::find_active_cell_around_point(MappingQ1<dim>(),
-                                                 dof_handler,
-                                                 p);
-      if (found.first != dof_handler.end() && found.first->is_locally_owned())
-        return {found.first,
-                GeometryInfo<dim>::project_to_unit_cell(found.second)};
-      return {dof_handler.end(), Point<dim>()};
+        GridTools::find_active_cell_around_point(MappingQ1<dim>(), mesh, p);
+      if (found.first != mesh.end() && found.first->is_locally_owned())
+        return std::make_pair(found.first,
+                              GeometryInfo<dim>::project_to_unit_cell(
+                                found.second));
+      return std::make_pair(decltype(found.first)(mesh.end()), Point<dim>());
     }
   } // namespace
 
@@ -69,6 +68,27 @@ namespace fsci::solid
         names.push_back(name);
         points.push_back(p);
       }
+
+    // The owner of each probe, the lowest rank whose cells hold it (a point
+    // on a partition boundary is in cells of two ranks): found here, so that
+    // a point outside the mesh is refused before anything is solved.
+    const unsigned int rank =
+      Utilities::MPI::this_mpi_process(model.communicator);
+    const unsigned int nobody =
+      Utilities::MPI::n_mpi_processes(model.communicator);
+    owners.assign(names.size(), nobody);
+    for (unsigned int i = 0; i < names.size(); ++i)
+      if (owned_cell_around(model.triangulation, points[i]).first !=
+          model.triangulation.end())
+        owners[i] = rank;
+    Utilities::MPI::min(std::vector<unsigned int>(owners),
+                        model.communicator,
+                        owners);
+    for (unsigned int i = 0; i < names.size(); ++i)
+      if (owners[i] == nobody)
+        throw InputError("parameter file '" + model.parameters.file_name +
+                         "', entry 'Output/Probes': the probe '" + names[i] +
+                         "' lies outside the mesh");
   }
 
 
@@ -96,28 +116,10 @@ namespace fsci::solid
     // lowest owning rank contributing (a point on a partition boundary is
     // in cells of two ranks).
     std::vector<double> local(names.size() * n_values, 0.);
-    std::vector<double> owner(names.size(), 0.);
     const unsigned int  rank =
       Utilities::MPI::this_mpi_process(model.communicator);
     for (unsigned int i = 0; i < names.size(); ++i)
       {
-        const auto found =
-          owned_cell_around(elasticity.dof_handler(), points[i]);
-        owner[i] = found.first != elasticity.dof_handler().end() ? rank : 1e9;
-      }
-    std::vector<double> owners(owner.size());
-    MPI_Allreduce(owner.data(),
-                  owners.data(),
-                  static_cast<int>(owner.size()),
-                  MPI_DOUBLE,
-                  MPI_MIN,
-                  model.communicator);
-    for (unsigned int i = 0; i < names.size(); ++i)
-      {
-        if (owners[i] >= 1e9)
-          throw InputError("parameter file '" + model.parameters.file_name +
-                           "', entry 'Output/Probes': the probe '" + names[i] +
-                           "' lies outside the mesh");
         if (owners[i] != rank)
           continue;
         const auto found =
@@ -163,7 +165,6 @@ namespace fsci::solid
 
     if (rank != 0)
       return;
-    std::filesystem::create_directories(model.parameters.output.directory);
     std::ofstream csv(file_name(),
                       header_written ? std::ios::app : std::ios::trunc);
     if (!csv)

@@ -49,6 +49,8 @@ namespace fsci::solid
     const SolidModel<dim>           &model;
     std::vector<std::string>         names;
     std::vector<dealii::Point<dim>>  points;
+    /** The rank that evaluates each probe. */
+    std::vector<unsigned int> owners;
     std::vector<std::vector<double>> values;
     bool                             header_written = false;
   };

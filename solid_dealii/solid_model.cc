@@ -13,6 +13,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/tria.h>
 #include <deal.II/lac/vector.h>
 #include <fstream>
 #include <limits>
@@ -50,6 +51,43 @@ namespace fsci::solid
      * separated by ';'. Parsed and evaluated once here because deal.II
      * parses lazily, at the first evaluation, deep inside the assembly.
      */
+    /**
+     * InputError naming the file and the element types if the mesh has
+     * cells other than quadrilaterals (2D) or hexahedra (3D): the
+     * distributed triangulation (p4est) cannot hold them.
+     */
+    template <int dim>
+    void
+    check_cell_types(const Triangulation<dim> &mesh,
+                     const std::string        &file_name)
+    {
+      if (mesh.all_reference_cells_are_hyper_cube())
+        return;
+      // By vertex count: 3 triangle; 4 tetrahedron, 5 pyramid, 6 prism.
+      const std::map<unsigned int, std::pair<std::string, std::string>>
+        names = {{3, {"triangle", "triangles"}},
+                 {4, {"tetrahedron", "tetrahedra"}},
+                 {5, {"pyramid", "pyramids"}},
+                 {6, {"prism", "prisms"}}};
+      std::map<unsigned int, unsigned int> counts;
+      for (const auto &cell : mesh.active_cell_iterators())
+        if (!cell->reference_cell().is_hyper_cube())
+          ++counts[cell->n_vertices()];
+      std::string found;
+      for (const auto &[vertices, count] : counts)
+        found += (found.empty() ? "" : ", ") + std::to_string(count) + " " +
+                 (count == 1 ? names.at(vertices).first :
+                               names.at(vertices).second);
+      throw InputError(
+        "gmsh mesh file '" + file_name + "': " + found + " among its " +
+        std::to_string(mesh.n_active_cells()) + " cells; fsci-solid needs " +
+        (dim == 2 ? "quadrilaterals" : "hexahedra") +
+        " only (the distributed mesh is a p4est forest). Recombine the "
+        "mesh in gmsh (Mesh.RecombineAll = 1" +
+        (dim == 3 ? ", Mesh.SubdivisionAlgorithm = 2" : "") + ")");
+    }
+
+
     template <int dim>
     std::unique_ptr<FunctionParser<dim>>
     make_function(const std::string &expression,
@@ -104,6 +142,30 @@ namespace fsci::solid
       throw InputError("parameter file '" + parameters.file_name +
                        "', entry 'Time/Time step': must be > 0 when "
                        "Time/End time > 0");
+    if (parameters.time.end_time > 0.)
+      {
+        // Refused rather than shortening the last step silently: a study
+        // that sweeps the time step would compare steps of unequal length.
+        const double steps =
+          parameters.time.end_time / parameters.time.time_step;
+        const double whole = std::round(steps);
+        // 1e-6 of a step: what the time loop absorbs as round-off.
+        if (whole < 1. || std::abs(steps - whole) > 1e-6)
+          {
+            const double       fewer = std::max(1., std::floor(steps));
+            std::ostringstream message;
+            message << "parameter file '" << parameters.file_name
+                    << "', entry 'Time/Time step': " << parameters.time.time_step
+                    << " does not divide Time/End time = "
+                    << parameters.time.end_time << " (" << steps
+                    << " steps); the last step would be shorter. Use e.g. "
+                    << parameters.time.end_time / fewer << " (" << fewer
+                    << " steps) or "
+                    << parameters.time.end_time / (fewer + 1.) << " ("
+                    << fewer + 1. << " steps)";
+            throw InputError(message.str());
+          }
+      }
     if (parameters.time.scheme == "newmark" &&
         !(parameters.time.newmark_beta > 0.))
       throw InputError("parameter file '" + parameters.file_name +
@@ -113,6 +175,7 @@ namespace fsci::solid
     check_cell_orientation();
     resolve_bodies();
     resolve_boundaries();
+    resolve_contact();
     initial_temperature =
       make_function<dim>(parameters.heat.initial_temperature,
                          1,
@@ -198,7 +261,9 @@ namespace fsci::solid
     const double reference_temperature = parameters.heat.reference_temperature;
     for (const auto &[id, body] : bodies)
       {
-        if (body.law == MaterialLaw::linear_elastic ||
+        // Newton's laws (every law once there is contact) have no thermal
+        // strain.
+        if ((body.law == MaterialLaw::linear_elastic && !needs_newton()) ||
             parameters.materials.bodies.at(body.name)
                 .thermal_expansion_coefficient == 0.)
           continue;
@@ -219,22 +284,115 @@ namespace fsci::solid
             "parameter file '" + parameters.file_name + "', entry 'Materials/" +
             body.name +
             "/Thermal expansion coefficient': thermal strain is not "
-            "supported with the finite-strain law '" +
-            parameters.materials.bodies.at(body.name).material_law +
-            "' (the temperature differs from Heat/Reference temperature "
-            "or Heat/Enabled = true); set it to 0 or use 'linear elastic'");
+            "supported with " +
+            (body.law == MaterialLaw::linear_elastic ?
+               std::string("contact") :
+               "the finite-strain law '" +
+                 parameters.materials.bodies.at(body.name).material_law +
+                 "'") +
+            " (the temperature differs from Heat/Reference temperature "
+            "or Heat/Enabled = true); set it to 0" +
+            (body.law == MaterialLaw::linear_elastic ?
+               std::string() :
+               std::string(" or use 'linear elastic'")));
       }
   }
 
 
   template <int dim>
   bool
-  SolidModel<dim>::has_finite_strain_law() const
+  SolidModel<dim>::needs_newton() const
   {
     for (const auto &entry : bodies)
       if (entry.second.law != MaterialLaw::linear_elastic)
         return true;
-    return false;
+    return has_contact();
+  }
+
+
+  template <int dim>
+  std::string
+  SolidModel<dim>::boundary_name(const types::boundary_id id) const
+  {
+    for (const auto &[name, boundary_id] : mesh_boundary_ids)
+      if (boundary_id == id)
+        return name;
+    return std::to_string(id);
+  }
+
+
+  template <int dim>
+  void
+  SolidModel<dim>::resolve_contact()
+  {
+    const ContactParameters &contact   = parameters.contact;
+    const std::string       &file_name = parameters.file_name;
+    const auto fail = [&](const std::string &entry, const std::string &why) {
+      throw InputError("parameter file '" + file_name + "', entry '" + entry +
+                       "': " + why);
+    };
+    const auto boundary_id = [&](const std::string &entry,
+                                 const std::string &name) {
+      const auto id = mesh_boundary_ids.find(name);
+      if (id == mesh_boundary_ids.end())
+        fail(entry,
+             "'" + name + "' is not a physical group of dimension " +
+               std::to_string(dim - 1) +
+               " of the mesh; the mesh has: " + list_of_names(mesh_boundary_ids));
+      return id->second;
+    };
+    const auto check_size = [&](const std::string         &entry,
+                                const std::vector<double> &values) {
+      if (values.size() != dim)
+        fail(entry,
+             "expected " + std::to_string(dim) +
+               " values (Mesh/Dimension), found " +
+               std::to_string(values.size()));
+    };
+    for (const std::string &name : contact.pair_names)
+      {
+        const ContactPairParameters &pair    = contact.pairs.at(name);
+        const std::string            section = "Contact/" + name + "/";
+        const types::boundary_id     slave =
+          boundary_id(section + "Slave boundary", pair.slave_boundary);
+        const types::boundary_id master =
+          boundary_id(section + "Master boundary", pair.master_boundary);
+        if (slave == master)
+          fail(section + "Master boundary",
+               "the boundary '" + pair.master_boundary +
+                 "' is paired with itself");
+        pair_list.push_back({name, slave, master});
+      }
+    for (const std::string &name : contact.plane_names)
+      {
+        const RigidPlaneParameters &plane   = contact.planes.at(name);
+        const std::string           section = "Contact/" + name + "/";
+        RigidPlane<dim>             resolved;
+        resolved.name = name;
+        resolved.slave =
+          boundary_id(section + "Slave boundary", plane.slave_boundary);
+        check_size(section + "Point", plane.point);
+        check_size(section + "Normal", plane.normal);
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            resolved.point[d]  = plane.point[d];
+            resolved.normal[d] = plane.normal[d];
+          }
+        if (!(resolved.normal.norm() > 0.))
+          fail(section + "Normal", "must not be the zero vector");
+        resolved.normal /= resolved.normal.norm();
+        plane_list.push_back(resolved);
+      }
+    if (!has_contact())
+      return;
+    if (parameters.mesh.polynomial_degree != 1)
+      fail("Mesh/Polynomial degree",
+           "contact (Contact/Pairs, Contact/Rigid planes) needs degree 1: the "
+           "mortar surfaces are first order");
+    if (parameters.heat.enabled)
+      fail("Heat/Enabled",
+           "heat is not solved together with contact yet (no contact "
+           "conductance); set it to false");
   }
 
 
@@ -288,9 +446,13 @@ namespace fsci::solid
       {
         const std::vector<PhysicalGroup> groups =
           read_gmsh_physical_names(mesh.gmsh_file);
-        std::ifstream input(mesh.gmsh_file);
-        GridIn<dim>   grid_in;
-        grid_in.attach_triangulation(triangulation);
+        // Read into a serial triangulation first: p4est takes quadrilaterals
+        // and hexahedra only, and deal.II 9.4 hands it any cell it is given
+        // (a triangle ends in a segmentation fault inside p4est).
+        Triangulation<dim> coarse;
+        std::ifstream      input(mesh.gmsh_file);
+        GridIn<dim>        grid_in;
+        grid_in.attach_triangulation(coarse);
         try
           {
             grid_in.read_msh(input);
@@ -300,6 +462,8 @@ namespace fsci::solid
             throw InputError("gmsh mesh file '" + mesh.gmsh_file +
                              "': " + message_of(exception));
           }
+        check_cell_types(coarse, mesh.gmsh_file);
+        triangulation.copy_triangulation(coarse);
         for (const PhysicalGroup &group : groups)
           {
             if (group.tag < 0 || static_cast<unsigned int>(group.tag) >=

@@ -5,6 +5,8 @@
 #include "solid_dealii/thermo_elastic_material.h"
 
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/fe/component_mask.h>
@@ -71,6 +73,25 @@ namespace fsci::solid
     std::unique_ptr<dealii::FunctionParser<dim>> heat_flux;
   };
 
+  /** Contact/<pair>: two boundaries that may touch, resolved to ids. */
+  struct ContactPair
+  {
+    std::string                name;
+    dealii::types::boundary_id slave;
+    dealii::types::boundary_id master;
+  };
+
+  /** Contact/<plane>: a rigid plane and the boundary that may touch it. */
+  template <int dim>
+  struct RigidPlane
+  {
+    std::string                name;
+    dealii::types::boundary_id slave;
+    dealii::Point<dim>         point;
+    /** Unit normal, out of the obstacle. */
+    dealii::Tensor<1, dim> normal;
+  };
+
   /**
    * The mesh, the bodies and the boundaries of one run, with every name of
    * the parameter file resolved against the mesh and every expression parsed
@@ -111,9 +132,35 @@ namespace fsci::solid
       return boundary_list;
     }
 
-    /** True if some body has a finite-strain law (Newton is needed). */
+    const std::vector<ContactPair> &
+    contact_pairs() const
+    {
+      return pair_list;
+    }
+
+    const std::vector<RigidPlane<dim>> &
+    rigid_planes() const
+    {
+      return plane_list;
+    }
+
+    /** True if the run has contact pairs or rigid planes. */
     bool
-    has_finite_strain_law() const;
+    has_contact() const
+    {
+      return !pair_list.empty() || !plane_list.empty();
+    }
+
+    /** The name of a boundary id of the mesh (for messages and output). */
+    std::string
+    boundary_name(const dealii::types::boundary_id id) const;
+
+    /**
+     * True if some body has a finite-strain law or the run has contact:
+     * Newton is needed (contact is solved inside Newton's iterations).
+     */
+    bool
+    needs_newton() const;
 
     MPI_Comm                                          communicator;
     dealii::parallel::distributed::Triangulation<dim> triangulation;
@@ -130,6 +177,15 @@ namespace fsci::solid
 
     void
     resolve_boundaries();
+
+    /**
+     * Contact: the names of Contact/<pair> and Contact/<plane> against the
+     * mesh, a boundary paired with itself, points and normals of the wrong
+     * size, and what contact does not support (elements of degree > 1,
+     * heat).
+     */
+    void
+    resolve_contact();
 
     /**
      * InputError naming the mesh file and the cell if det J <= 0 at a
@@ -150,6 +206,8 @@ namespace fsci::solid
 
     std::map<dealii::types::material_id, Body<dim>> bodies;
     std::vector<Boundary<dim>>                      boundary_list;
+    std::vector<ContactPair>                        pair_list;
+    std::vector<RigidPlane<dim>>                    plane_list;
     double                                          current_time = 0.;
   };
 } // namespace fsci::solid

@@ -8,6 +8,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <fstream>
 #include <sstream>
 
 namespace fsci::solid
@@ -53,6 +54,68 @@ namespace fsci::solid
       writer.write(
         step, solid_model.time(), *elasticity_solver, velocity, heat_solver);
     last_good_written = fields || interval == 0;
+    if (!force)
+      write_contact();
+  }
+
+
+  template <int dim>
+  const MortarContact<dim> *
+  ThermoElasticProblem<dim>::contact() const
+  {
+    const auto *newton =
+      dynamic_cast<const NonlinearElasticitySolver<dim> *>(
+        elasticity_solver.get());
+    return newton != nullptr ? newton->contact() : nullptr;
+  }
+
+
+  template <int dim>
+  void
+  ThermoElasticProblem<dim>::write_contact()
+  {
+    const MortarContact<dim> *mortar_contact = contact();
+    if (mortar_contact == nullptr)
+      return;
+    const auto results = mortar_contact->interface_results();
+    const std::vector<std::string> axes = {"x", "y", "z"};
+    for (const auto &result : results)
+      {
+        summary.set_value("contact_force_" + result.name, result.force);
+        for (unsigned int d = 0; d < dim; ++d)
+          summary.set_value("contact_resultant_" + result.name + "_" + axes[d],
+                            result.resultant[d]);
+        summary.set_value("contact_area_" + result.name, result.area);
+        summary.set_value("contact_active_nodes_" + result.name,
+                          result.active_nodes);
+      }
+    summary.set_value("active_set_changes_total",
+                      mortar_contact->total_active_set_changes());
+    if (Utilities::MPI::this_mpi_process(solid_model.communicator) != 0)
+      return;
+    const OutputParameters &output = solid_model.parameters.output;
+    const std::string       file =
+      output.directory + "/" + output.base_name + "_contact.csv";
+    std::ofstream csv(file,
+                      contact_header_written ? std::ios::app : std::ios::trunc);
+    if (!csv)
+      throw std::runtime_error("cannot write the contact file '" + file + "'");
+    if (!contact_header_written)
+      {
+        csv << "time,interface,force";
+        for (unsigned int d = 0; d < dim; ++d)
+          csv << ",resultant_" << axes[d];
+        csv << ",area,active_nodes\n";
+      }
+    contact_header_written = true;
+    csv.precision(16);
+    for (const auto &result : results)
+      {
+        csv << solid_model.time() << ',' << result.name << ',' << result.force;
+        for (unsigned int d = 0; d < dim; ++d)
+          csv << ',' << result.resultant[d];
+        csv << ',' << result.area << ',' << result.active_nodes << '\n';
+      }
   }
 
 

@@ -4,6 +4,7 @@
 #include "solid_dealii/elasticity_solver.h"
 #include "solid_dealii/field_writer.h"
 #include "solid_dealii/heat_solver.h"
+#include "solid_dealii/mortar_contact.h"
 #include "solid_dealii/point_probes.h"
 #include "solid_dealii/run_summary.h"
 #include "solid_dealii/solid_model.h"
@@ -68,6 +69,10 @@ namespace fsci::solid
       return summary;
     }
 
+    /** The contact of the run; nullptr without Contact pairs or planes. */
+    const MortarContact<dim> *
+    contact() const;
+
     /** <Output/Directory>/<Output/Base name>_summary.json */
     std::string
     summary_file() const;
@@ -83,6 +88,13 @@ namespace fsci::solid
 
     void
     write_summary();
+
+    /**
+     * With contact, every step: force, area and active nodes per pair and
+     * plane into <Base name>_contact.csv and the summary's values.
+     */
+    void
+    write_contact();
 
     SolidModel<dim>                        solid_model;
     HeatSolver<dim>                        heat_solver;
@@ -101,6 +113,7 @@ namespace fsci::solid
     unsigned int                               last_good_step    = 0;
     double                                     last_good_time    = 0.;
     bool                                       last_good_written = false;
+    bool                                       contact_header_written = false;
     unsigned int                               linear_iterations = 0;
     unsigned int                               newton_iterations = 0;
   };

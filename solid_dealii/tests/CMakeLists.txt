@@ -33,15 +33,32 @@ fsci_solid_test(solid_cantilever_dynamics_tests cantilever_dynamics_tests.cc)
 fsci_solid_test(solid_coupling_tests coupling_tests.cc)
 fsci_solid_test(solid_finite_strain_solver_tests finite_strain_solver_tests.cc)
 fsci_solid_test(solid_nonlinear_failure_tests nonlinear_failure_tests.cc)
+fsci_solid_test(solid_contact_tests contact_tests.cc)
 
 # fsci-solid's exit codes: 2 for a run that stopped early (unstable), 1 for
-# bad input.
-foreach(case_and_code "unstable_run:2" "compressible_nu_half:1")
-  string(REPLACE ":" ";" case_and_code ${case_and_code})
-  list(GET case_and_code 0 case)
-  list(GET case_and_code 1 code)
+# bad input, with a text that the message on stderr must contain (the file
+# and the entry or the element type). Parameter files that name a mesh get
+# the data directory filled in by configure_file.
+set(FSCI_SOLID_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+configure_file(data/triangles.prm.in triangles.prm @ONLY)
+foreach(case_code_text
+    "unstable_run|2|Newton did not converge"
+    "compressible_nu_half|1|Poisson's ratio"
+    "empty|1|is empty"
+    "probe_outside|1|the probe 'far' lies outside the mesh"
+    "output_directory_not_creatable|1|entry 'Output/Directory'"
+    "time_step_not_dividing|1|entry 'Time/Time step'"
+    "triangles|1|triangles.msh': 2 triangles")
+  string(REPLACE "|" ";" case_code_text "${case_code_text}")
+  list(GET case_code_text 0 case)
+  list(GET case_code_text 1 code)
+  list(GET case_code_text 2 text)
+  set(prm ${CMAKE_CURRENT_SOURCE_DIR}/data/${case}.prm)
+  if(NOT EXISTS ${prm})
+    set(prm ${CMAKE_CURRENT_BINARY_DIR}/${case}.prm)
+  endif()
   add_test(NAME solid.fsci_solid_exit_code.${case}
-    COMMAND sh -c "$<TARGET_FILE:fsci-solid> ${CMAKE_CURRENT_SOURCE_DIR}/data/${case}.prm; test $? -eq ${code}"
+    COMMAND sh -c "$<TARGET_FILE:fsci-solid> ${prm} > ${case}.out 2>&1; status=$?; cat ${case}.out; test $status -eq ${code} && grep -qF \"${text}\" ${case}.out"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(solid.fsci_solid_exit_code.${case} PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

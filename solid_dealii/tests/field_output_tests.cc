@@ -103,17 +103,19 @@ namespace
     EXPECT_GT(last[0][0], 0.);
   }
 
-  TEST(FieldOutput, ProbeOutsideTheMeshIsNamed)
+  TEST(FieldOutput, ProbeOutsideTheMeshIsNamedBeforeAnySolve)
   {
     const auto parameters = parameters_from_text("probe_outside.prm",
                                                  "subsection Output\n"
                                                  "  set Interval = 0\n"
                                                  "  set Probes = far: 3, 3\n"
                                                  "end\n");
-    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    // The model alone, without solvers: the probes are checked when they
+    // are read.
+    const fsci::solid::SolidModel<2> model(*parameters, MPI_COMM_WORLD);
     try
       {
-        problem.run();
+        fsci::solid::PointProbes<2> probes(model);
         ADD_FAILURE() << "no error for a probe outside the mesh";
       }
     catch (const fsci::solid::InputError &error)

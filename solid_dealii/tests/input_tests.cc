@@ -1,6 +1,7 @@
 // Input handling: gmsh physical names, parameter files with mistakes, and a
 // two-body gmsh mesh whose bodies get their own materials.
 #include "solid_dealii/elasticity_solver.h"
+#include "solid_dealii/field_writer.h"
 #include "solid_dealii/gmsh_physical_names.h"
 #include "solid_dealii/heat_solver.h"
 #include "solid_dealii/input_error.h"
@@ -17,6 +18,8 @@ namespace
 {
   using namespace dealii;
   using fsci::solid::InputError;
+  using fsci::solid::testing::expect_mentions;
+  using fsci::solid::testing::input_error_of;
   using fsci::solid::testing::parameters_from_text;
 
   std::string
@@ -43,27 +46,6 @@ namespace
            bodies + "\n";
   }
 
-  /** The message of the InputError that `action` throws ("" if none). */
-  std::string
-  input_error_of(const std::function<void()> &action)
-  {
-    try
-      {
-        action();
-      }
-    catch (const InputError &error)
-      {
-        return error.what();
-      }
-    return "";
-  }
-
-  void
-  expect_mentions(const std::string &message, const std::string &text)
-  {
-    EXPECT_NE(message.find(text), std::string::npos)
-      << "'" << text << "' is not in the message: " << message;
-  }
 
   TEST(GmshPhysicalNames, AreReadWithDimensionAndTag)
   {
@@ -172,6 +154,107 @@ namespace
       [&] { fsci::solid::SolidModel<2>(*parameters, MPI_COMM_WORLD); });
     expect_mentions(message, "Boundary conditions/x_max/Traction");
     expect_mentions(message, "expected 2");
+  }
+
+  TEST(ParameterFile, EmptyFileIsRefused)
+  {
+    const std::string message = input_error_of([] {
+      parameters_from_text("only_comments.prm", "# a comment\n\n   \n");
+    });
+    expect_mentions(message, "only_comments.prm");
+    expect_mentions(message, "is empty");
+  }
+
+  TEST(ParameterFile, TimeStepThatDoesNotDivideTheEndTimeIsRefused)
+  {
+    const auto parameters = parameters_from_text("uneven_steps.prm",
+                                                 "subsection Time\n"
+                                                 "  set End time = 1\n"
+                                                 "  set Time step = 0.3\n"
+                                                 "end\n");
+    const std::string message = input_error_of(
+      [&] { fsci::solid::SolidModel<2>(*parameters, MPI_COMM_WORLD); });
+    expect_mentions(message, "uneven_steps.prm");
+    expect_mentions(message, "entry 'Time/Time step'");
+    // The nearest time steps that do divide it: 3 and 4 steps.
+    expect_mentions(message, "0.333333 (3 steps) or 0.25 (4 steps)");
+  }
+
+  TEST(ParameterFile, TimeStepsSummingToTheEndTimeUpToRoundOffAreAccepted)
+  {
+    const auto parameters = parameters_from_text("even_steps.prm",
+                                                 "subsection Time\n"
+                                                 "  set End time = 0.7\n"
+                                                 "  set Time step = 0.1\n"
+                                                 "end\n");
+    EXPECT_EQ(input_error_of([&] {
+                fsci::solid::SolidModel<2>(*parameters, MPI_COMM_WORLD);
+              }),
+              "");
+  }
+
+  /** Meshes with simplices, refused before p4est sees them. */
+  template <int dim>
+  std::string
+  simplex_mesh_error(const std::string &mesh, const std::string &body)
+  {
+    const auto parameters = parameters_from_text(
+      "simplices_" + mesh + ".prm",
+      "subsection Mesh\n"
+      "  set Dimension = " +
+        std::to_string(dim) +
+        "\n"
+        "  set Source = gmsh\n"
+        "  set Gmsh file = " +
+        test_data(mesh) +
+        "\n"
+        "end\n"
+        "subsection Materials\n"
+        "  set Bodies = " +
+        body +
+        "\n"
+        "end\n");
+    return input_error_of(
+      [&] { fsci::solid::SolidModel<dim>(*parameters, MPI_COMM_WORLD); });
+  }
+
+  TEST(GmshMesh, TrianglesAreAnInputErrorNamingTheFile)
+  {
+    const std::string message = simplex_mesh_error<2>("triangles.msh", "plate");
+    expect_mentions(message, test_data("triangles.msh"));
+    expect_mentions(message, "2 triangles among its 2 cells");
+  }
+
+  TEST(GmshMesh, TrianglesAmongQuadrilateralsAreAnInputError)
+  {
+    const std::string message =
+      simplex_mesh_error<2>("mixed_cells.msh", "plate");
+    expect_mentions(message, "2 triangles among its 3 cells");
+    expect_mentions(message, "quadrilaterals only");
+  }
+
+  TEST(GmshMesh, TetrahedraAreAnInputError)
+  {
+    const std::string message =
+      simplex_mesh_error<3>("tetrahedra.msh", "block");
+    expect_mentions(message, test_data("tetrahedra.msh"));
+    expect_mentions(message, "2 tetrahedra among its 2 cells");
+    expect_mentions(message, "hexahedra only");
+  }
+
+  TEST(Output, DirectoryThatCannotBeCreatedIsAnInputErrorBeforeAnySolve)
+  {
+    const auto parameters = parameters_from_text(
+      "unwritable_output.prm",
+      "subsection Output\n"
+      "  set Directory = /dev/null/output\n"
+      "end\n");
+    const fsci::solid::SolidModel<2> model(*parameters, MPI_COMM_WORLD);
+    const std::string                message =
+      input_error_of([&] { fsci::solid::FieldWriter<2> writer(model); });
+    expect_mentions(message, "unwritable_output.prm");
+    expect_mentions(message, "entry 'Output/Directory'");
+    expect_mentions(message, "/dev/null/output");
   }
 
   TEST(ParameterFile, DefaultsAreWrittenAndReadBack)

@@ -1,11 +1,14 @@
 #ifndef FSCI_SOLID_TESTS_SOLID_TEST_SUPPORT_H
 #define FSCI_SOLID_TESTS_SOLID_TEST_SUPPORT_H
 
+#include "solid_dealii/input_error.h"
 #include "solid_dealii/parameters.h"
 
 #include <cstdlib>
 #include <deal.II/base/mpi.h>
 #include <fstream>
+#include <functional>
+#include <gtest/gtest.h>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,6 +20,28 @@ namespace fsci::solid::testing
   is_root()
   {
     return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  }
+
+  /** The message of the InputError that `action` throws ("" if none). */
+  inline std::string
+  input_error_of(const std::function<void()> &action)
+  {
+    try
+      {
+        action();
+      }
+    catch (const InputError &error)
+      {
+        return error.what();
+      }
+    return "";
+  }
+
+  inline void
+  expect_mentions(const std::string &message, const std::string &text)
+  {
+    EXPECT_NE(message.find(text), std::string::npos)
+      << "'" << text << "' is not in the message: " << message;
   }
 
   /**

@@ -1,0 +1,713 @@
+// Frictionless contact (Contact section, MortarContact inside Newton): the
+// bad input of the Contact section, a block pressed on a rigid plane, an
+// initial penetration resolved by the first solve, and the contact patch
+// test of two blocks with non-matching meshes (dual mortar).
+#include "solid_dealii/input_error.h"
+#include "solid_dealii/mortar_contact.h"
+#include "solid_dealii/solid_model.h"
+#include "solid_dealii/tests/solid_test_support.h"
+#include "solid_dealii/thermo_elastic_problem.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  using namespace dealii;
+  using fsci::solid::InputError;
+  using fsci::solid::testing::expect_mentions;
+  using fsci::solid::testing::input_error_of;
+  using fsci::solid::testing::is_root;
+  using fsci::solid::testing::parameters_from_text;
+
+  /** The message of the InputError of building the model ("" if none). */
+  std::string
+  model_error(const std::string &file, const std::string &text)
+  {
+    const auto parameters = parameters_from_text(file, text);
+    return input_error_of(
+      [&] { fsci::solid::SolidModel<2> model(*parameters, MPI_COMM_WORLD); });
+  }
+
+  /**
+   * The sections every run here ends with: the direct solver (the contact
+   * tests compare to 1e-8 and below) and no fields.
+   */
+  std::string
+  direct_solver_and_output(const std::string &name)
+  {
+    return "subsection Linear solver\n"
+           "  set Type = direct\n"
+           "end\n"
+           "subsection Output\n"
+           "  set Directory = " +
+           name +
+           "_output\n"
+           "  set Interval = 0\n"
+           "end\n";
+  }
+
+  /** A Contact section with one pair on the built-in rectangle. */
+  std::string
+  pair_section(const std::string &slave, const std::string &master)
+  {
+    return "subsection Contact\n"
+           "  set Pairs = press\n"
+           "  subsection press\n"
+           "    set Slave boundary = " +
+           slave +
+           "\n"
+           "    set Master boundary = " +
+           master +
+           "\n"
+           "  end\n"
+           "end\n";
+  }
+
+  TEST(ContactInput, UnknownBoundaryIsNamedWithTheMeshBoundaries)
+  {
+    const std::string message =
+      model_error("contact_unknown.prm", pair_section("y_mn", "y_max"));
+    expect_mentions(message, "contact_unknown.prm");
+    expect_mentions(message, "entry 'Contact/press/Slave boundary'");
+    expect_mentions(message, "'y_mn'");
+    expect_mentions(message, "x_max, x_min, y_max, y_min");
+  }
+
+  TEST(ContactInput, BoundaryPairedWithItselfIsRefused)
+  {
+    const std::string message =
+      model_error("contact_itself.prm", pair_section("y_min", "y_min"));
+    expect_mentions(message, "entry 'Contact/press/Master boundary'");
+    expect_mentions(message, "paired with itself");
+  }
+
+  TEST(ContactInput, PlaneWithThreeComponentsInTwoDimensionsIsRefused)
+  {
+    const std::string message =
+      model_error("contact_plane_3d.prm",
+                  "subsection Contact\n"
+                  "  set Rigid planes = floor\n"
+                  "  subsection floor\n"
+                  "    set Slave boundary = y_min\n"
+                  "    set Normal = 0, 0, 1\n"
+                  "  end\n"
+                  "end\n");
+    expect_mentions(message, "entry 'Contact/floor/Normal'");
+    expect_mentions(message, "expected 2 values (Mesh/Dimension), found 3");
+  }
+
+  TEST(ContactInput, ZeroPlaneNormalIsRefused)
+  {
+    const std::string message =
+      model_error("contact_plane_zero.prm",
+                  "subsection Contact\n"
+                  "  set Rigid planes = floor\n"
+                  "  subsection floor\n"
+                  "    set Slave boundary = y_min\n"
+                  "    set Normal = 0, 0\n"
+                  "  end\n"
+                  "end\n");
+    expect_mentions(message, "entry 'Contact/floor/Normal'");
+    expect_mentions(message, "zero vector");
+  }
+
+  TEST(ContactInput, SecondOrderElementsAreRefused)
+  {
+    const std::string message =
+      model_error("contact_degree.prm",
+                  "subsection Mesh\n"
+                  "  set Polynomial degree = 2\n"
+                  "end\n" +
+                    pair_section("y_min", "y_max"));
+    expect_mentions(message, "entry 'Mesh/Polynomial degree'");
+  }
+
+  TEST(ContactInput, PairAndPlaneOfTheSameNameAreRefused)
+  {
+    try
+      {
+        parameters_from_text("contact_twice.prm",
+                             "subsection Contact\n"
+                             "  set Pairs = floor\n"
+                             "  set Rigid planes = floor\n"
+                             "end\n");
+        ADD_FAILURE() << "no error for a name used twice";
+      }
+    catch (const InputError &error)
+      {
+        expect_mentions(error.what(), "the name 'floor' appears twice");
+      }
+  }
+
+
+  /** The summary value `name` of a run's JSON summary, NaN if absent. */
+  double
+  summary_value(const fsci::solid::RunSummary &summary,
+                const std::string             &name)
+  {
+    const std::string json = summary.to_json();
+    const std::string key  = "\"" + name + "\": ";
+    const auto        at   = json.find(key);
+    if (at == std::string::npos)
+      return std::nan("");
+    return std::stod(json.substr(at + key.size()));
+  }
+
+  constexpr double pressure = 1e6;
+  /**
+   * The pressure is a dead load on the reference area and the contact
+   * pressure is measured on the deformed surface, which the lateral strain
+   * ε_xx = ν (1 + ν) p / E (plane strain, σ_xx = 0) widens: the contact
+   * pressure is p / (1 + ε_xx) over the width 1 + ε_xx (E = 1 GPa, ν = 0.3).
+   */
+  constexpr double lateral_strain = 0.3 * 1.3 * pressure / 1e9;
+  constexpr double contact_pressure = pressure / (1. + lateral_strain);
+
+  /**
+   * The unit square (4 × 4 cells, E = 1 GPa, ν = 0.3) on a rigid plane
+   * through `plane_point` with the normal (0, 1), held in x on x = 0 and
+   * pressed by a uniform pressure on y = 1: σ_yy = −p, σ_xx = 0, and the
+   * contact pressure p at every node of y = 0.
+   */
+  std::string
+  block_on_plane(const std::string &name, const std::string &plane_point)
+  {
+    return "subsection Mesh\n"
+           "  set Subdivisions = 4, 4\n"
+           "end\n"
+           "subsection Materials\n"
+           "  subsection solid\n"
+           "    set Young's modulus = 1e9\n"
+           "    set Poisson's ratio = 0.3\n"
+           "  end\n"
+           "end\n"
+           "subsection Boundary conditions\n"
+           "  set Boundaries = x_min, y_max\n"
+           "  subsection x_min\n"
+           "    set Mechanical type = displacement\n"
+           "    set Constrained components = x\n"
+           "  end\n"
+           "  subsection y_max\n"
+           "    set Mechanical type = pressure\n"
+           "    set Pressure = 1e6\n"
+           "  end\n"
+           "end\n"
+           "subsection Contact\n"
+           "  set Rigid planes = floor\n"
+           "  subsection floor\n"
+           "    set Slave boundary = y_min\n"
+           "    set Point = " +
+           plane_point +
+           "\n"
+           "    set Normal = 0, 1\n"
+           "  end\n"
+           "end\n" +
+           direct_solver_and_output(name);
+  }
+
+  /**
+   * Every slave node active with the contact pressure p / (1 + ε_xx) to
+   * `tolerance` relative.
+   */
+  template <int dim>
+  void
+  expect_uniform_pressure(const fsci::solid::MortarContact<dim> &contact,
+                          const unsigned int                     interface,
+                          const unsigned int                     n_nodes,
+                          const double                           tolerance)
+  {
+    const auto nodes = contact.slave_nodes(interface);
+    ASSERT_EQ(nodes.size(), n_nodes);
+    double deviation = 0.;
+    for (const auto &node : nodes)
+      {
+        EXPECT_TRUE(node.active) << "at " << node.reference;
+        deviation =
+          std::max(deviation, std::abs(node.pressure / contact_pressure - 1.));
+      }
+    EXPECT_LT(deviation, tolerance);
+    std::cout << "contact pressure: max relative deviation from p / (1 + "
+                 "eps_xx) = "
+              << deviation << std::endl;
+  }
+
+  TEST(RigidPlane, BlockPressedOnAPlaneCarriesAUniformContactPressure)
+  {
+    const auto parameters =
+      parameters_from_text("block_on_plane.prm",
+                           block_on_plane("block_on_plane", "0, 0"));
+    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    problem.run();
+    ASSERT_TRUE(problem.run_summary().stable());
+    ASSERT_NE(problem.contact(), nullptr);
+    expect_uniform_pressure(*problem.contact(), 0, 5, 1e-8);
+    SymmetricTensor<2, 2> expected;
+    expected[1][1] = -pressure;
+    EXPECT_LT(problem.elasticity().max_stress_deviation(expected),
+              1e-8 * pressure);
+    // The bottom stays on the plane: u_y = 0 there.
+    EXPECT_LT(std::abs(problem.elasticity().boundary_mean_displacement(2, 1)),
+              1e-14);
+    const auto results = problem.contact()->interface_results();
+    ASSERT_EQ(results.size(), 1u);
+    EXPECT_NEAR(results[0].force, pressure, 1e-8 * pressure);
+    EXPECT_NEAR(results[0].area, 1. + lateral_strain, 1e-12);
+    EXPECT_NEAR(summary_value(problem.run_summary(), "contact_force_floor"),
+                pressure,
+                1e-8 * pressure);
+  }
+
+  TEST(RigidPlane, InitialPenetrationIsResolvedInTheFirstSolve)
+  {
+    // The plane at y = 0.01 cuts 1 cm into the block at rest.
+    const auto parameters =
+      parameters_from_text("initial_penetration.prm",
+                           block_on_plane("initial_penetration", "0, 0.01"));
+    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    problem.run();
+    ASSERT_TRUE(problem.run_summary().stable());
+    EXPECT_NEAR(problem.elasticity().boundary_mean_displacement(2, 1),
+                0.01,
+                1e-12);
+    expect_uniform_pressure(*problem.contact(), 0, 5, 1e-8);
+  }
+
+
+  /**
+   * A structured block of quadrilaterals: the nodes point(i, j) for
+   * i = 0 … nx, j = 0 … ny (counter-clockwise cells for increasing i and
+   * j), the physical tags of its surface and of its bottom (j = 0), top
+   * (j = ny) and left (i = 0) boundaries.
+   */
+  struct StructuredBlock
+  {
+    unsigned int                                                   nx, ny;
+    std::function<Point<2>(const unsigned int, const unsigned int)> point;
+    int body, bottom, top, left;
+  };
+
+  /**
+   * A gmsh 2.2 file of the blocks, each with its own nodes (so that blocks
+   * that touch have non-matching meshes), and the physical names.
+   */
+  struct PhysicalName
+  {
+    int         dimension;
+    int         tag;
+    std::string name;
+  };
+
+  void
+  write_blocks(const std::string                  &file_name,
+               const std::vector<StructuredBlock> &blocks,
+               const std::vector<PhysicalName>    &names)
+  {
+    if (!is_root())
+      return;
+    std::ostringstream nodes, elements;
+    nodes.precision(17);
+    unsigned int n_nodes = 0, n_elements = 0;
+    for (const StructuredBlock &block : blocks)
+      {
+        const unsigned int first = n_nodes + 1;
+        for (unsigned int j = 0; j <= block.ny; ++j)
+          for (unsigned int i = 0; i <= block.nx; ++i)
+            {
+              const Point<2> p = block.point(i, j);
+              nodes << ++n_nodes << ' ' << p[0] << ' ' << p[1] << " 0\n";
+            }
+        const auto node = [&](const unsigned int i, const unsigned int j) {
+          return first + j * (block.nx + 1) + i;
+        };
+        for (unsigned int j = 0; j < block.ny; ++j)
+          for (unsigned int i = 0; i < block.nx; ++i)
+            elements << ++n_elements << " 3 2 " << block.body << ' '
+                     << block.body << ' ' << node(i, j) << ' '
+                     << node(i + 1, j) << ' ' << node(i + 1, j + 1) << ' '
+                     << node(i, j + 1) << '\n';
+        const auto line =
+          [&](const int tag, const unsigned int a, const unsigned int b) {
+            elements << ++n_elements << " 1 2 " << tag << ' ' << tag << ' ' << a
+                     << ' ' << b << '\n';
+          };
+        for (unsigned int i = 0; i < block.nx; ++i)
+          {
+            line(block.bottom, node(i, 0), node(i + 1, 0));
+            line(block.top, node(i, block.ny), node(i + 1, block.ny));
+          }
+        for (unsigned int j = 0; j < block.ny; ++j)
+          line(block.left, node(0, j), node(0, j + 1));
+      }
+    std::ofstream file(file_name);
+    file << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n"
+         << names.size() << '\n';
+    for (const PhysicalName &name : names)
+      file << name.dimension << ' ' << name.tag << " \"" << name.name
+           << "\"\n";
+    file << "$EndPhysicalNames\n$Nodes\n"
+         << n_nodes << '\n'
+         << nodes.str() << "$EndNodes\n$Elements\n"
+         << n_elements << '\n'
+         << elements.str() << "$EndElements\n";
+  }
+
+  /**
+   * Two blocks with non-matching meshes: "lower" = [0, 1]² with n_lower ×
+   * n_lower cells and "upper" = [0, 1] × [1, 2] with n_upper × n_upper
+   * cells, and the boundaries lower_bottom, lower_top, upper_bottom,
+   * upper_top and left (x = 0 of both).
+   */
+  void
+  write_two_block_mesh(const std::string &file_name,
+                       const unsigned int n_lower,
+                       const unsigned int n_upper)
+  {
+    const auto square = [](const unsigned int n, const double y0) {
+      return [n, y0](const unsigned int i, const unsigned int j) {
+        return Point<2>(double(i) / n, y0 + double(j) / n);
+      };
+    };
+    write_blocks(file_name,
+                 {{n_lower, n_lower, square(n_lower, 0.), 1, 3, 4, 7},
+                  {n_upper, n_upper, square(n_upper, 1.), 2, 5, 6, 7}},
+                 {{2, 1, "lower"},
+                  {2, 2, "upper"},
+                  {1, 3, "lower_bottom"},
+                  {1, 4, "lower_top"},
+                  {1, 5, "upper_bottom"},
+                  {1, 6, "upper_top"},
+                  {1, 7, "left"}});
+  }
+
+  /**
+   * The contact patch test: the upper block (slave, the finer mesh) pressed
+   * on the lower one (master) by a uniform pressure, both E = 1 GPa, ν =
+   * 0.3, held in x on x = 0 and in y on y = 0. The exact state is
+   * homogeneous, σ_yy = −p, so the contact pressure is p at every slave
+   * node: dual mortar reproduces it on non-matching meshes (node-to-segment
+   * does not).
+   */
+  void
+  run_patch_test(const unsigned int n_lower, const unsigned int n_upper)
+  {
+    const std::string name = "contact_patch_" + std::to_string(n_lower) +
+                             "_" + std::to_string(n_upper);
+    write_two_block_mesh(name + ".msh", n_lower, n_upper);
+    const auto parameters = parameters_from_text(
+      name + ".prm",
+      "subsection Mesh\n"
+      "  set Source = gmsh\n"
+      "  set Gmsh file = " +
+        name +
+        ".msh\n"
+        "end\n"
+        "subsection Materials\n"
+        "  set Bodies = lower, upper\n"
+        "  subsection lower\n"
+        "    set Young's modulus = 1e9\n"
+        "  end\n"
+        "  subsection upper\n"
+        "    set Young's modulus = 1e9\n"
+        "  end\n"
+        "end\n"
+        "subsection Boundary conditions\n"
+        "  set Boundaries = left, lower_bottom, upper_top\n"
+        "  subsection left\n"
+        "    set Mechanical type = displacement\n"
+        "    set Constrained components = x\n"
+        "  end\n"
+        "  subsection lower_bottom\n"
+        "    set Mechanical type = displacement\n"
+        "    set Constrained components = y\n"
+        "  end\n"
+        "  subsection upper_top\n"
+        "    set Mechanical type = pressure\n"
+        "    set Pressure = 1e6\n"
+        "  end\n"
+        "end\n"
+        "subsection Contact\n"
+        "  set Pairs = interface\n"
+        "  subsection interface\n"
+        "    set Slave boundary = upper_bottom\n"
+        "    set Master boundary = lower_top\n"
+        "  end\n"
+        "end\n" +
+        direct_solver_and_output(name));
+    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    problem.run();
+    ASSERT_TRUE(problem.run_summary().stable());
+    expect_uniform_pressure(*problem.contact(), 0, n_upper + 1, 1e-8);
+    SymmetricTensor<2, 2> expected;
+    expected[1][1] = -pressure;
+    EXPECT_LT(problem.elasticity().max_stress_deviation(expected),
+              1e-8 * pressure);
+    const auto results = problem.contact()->interface_results();
+    EXPECT_NEAR(results[0].force, pressure, 1e-8 * pressure);
+    EXPECT_NEAR(results[0].area, 1. + lateral_strain, 1e-12);
+  }
+
+  TEST(ContactPatchTest, NonMatchingMeshesOneToThreeGiveAUniformPressure)
+  {
+    run_patch_test(4, 12);
+  }
+
+  TEST(ContactPatchTest, NonMatchingMeshesOneToTenGiveAUniformPressure)
+  {
+    run_patch_test(2, 20);
+  }
+
+
+  /**
+   * 0, h, 2h, … up to `fine` (uniform), then cells growing by the factor
+   * `growth` up to `length`: a grid fine where the contact is.
+   */
+  std::vector<double>
+  graded_coordinates(const double h,
+                     const double fine,
+                     const double length,
+                     const double growth)
+  {
+    std::vector<double> x{0.};
+    const long          n_fine = std::lround(fine / h);
+    for (long i = 1; i <= n_fine; ++i)
+      x.push_back(i * h);
+    for (double size = h * growth; x.back() + size < length; size *= growth)
+      x.push_back(x.back() + size);
+    // The last cell ends at `length`; one shorter than a third of the cell
+    // before it is merged with that one.
+    if (length - x.back() < (x.back() - x[x.size() - 2]) / 3.)
+      x.back() = length;
+    else
+      x.push_back(length);
+    return x;
+  }
+
+  /** Hertz's line contact, plane strain (Johnson, Contact Mechanics, 4.3). */
+  struct HertzLineContact
+  {
+    double radius, force, effective_modulus;
+
+    /** b = √(4 P R / (π E*)) */
+    double
+    half_width() const
+    {
+      return std::sqrt(4. * force * radius / (numbers::PI * effective_modulus));
+    }
+
+    /** p0 = 2 P / (π b) */
+    double
+    peak_pressure() const
+    {
+      return 2. * force / (numbers::PI * half_width());
+    }
+
+    double
+    pressure(const double x) const
+    {
+      const double b = half_width();
+      return std::abs(x) < b ?
+               peak_pressure() * std::sqrt(1. - x * x / (b * b)) :
+               0.;
+    }
+  };
+
+  struct HertzErrors
+  {
+    double h, peak, half_width, profile;
+    unsigned int newton_iterations, contact_nodes;
+  };
+
+  /**
+   * Hertz 2D, plane strain, half model (x ≥ 0, symmetry on x = 0): an
+   * elastic cylinder of radius R = 1 (E1 = 1 GPa, ν1 = 0.3; the slave, its
+   * part x ≤ W = 0.4 below y = 0.4, bottom y = R − √(R² − x²)) pressed by a
+   * uniform dead pressure q on its top onto an elastic foundation [0, 0.5]
+   * × [−0.5, 0] (E2 = 2 GPa, ν2 = 0.25; the master, 1.5 times coarser). The
+   * load P = 2 q W (whole cylinder) is chosen for b = 0.02 R, 20 b from
+   * every other boundary: p0 = E* b / (2 R) = 7.25 MPa, p0 / E1 = 0.7 %.
+   * `cells_per_half_width`: slave cells across b, uniform up to 2 b.
+   */
+  HertzErrors
+  run_hertz(const unsigned int cells_per_half_width)
+  {
+    const double e1 = 1e9, nu1 = 0.3, e2 = 2e9, nu2 = 0.25;
+    const double radius = 1., width = 0.4, height = 0.4, depth = 0.5;
+    const double effective_modulus =
+      1. / ((1. - nu1 * nu1) / e1 + (1. - nu2 * nu2) / e2);
+    const double b     = 0.02 * radius;
+    const double force = numbers::PI * effective_modulus * b * b / (4. * radius);
+    const HertzLineContact hertz{radius, force, effective_modulus};
+    const double           top_pressure = force / (2. * width);
+
+    const double h_slave  = b / cells_per_half_width;
+    const double h_master = 1.5 * h_slave;
+    const std::vector<double> x_slave =
+      graded_coordinates(h_slave, 2. * b, width, 1.25);
+    const std::vector<double> y_slave =
+      graded_coordinates(h_slave, 2. * b, height, 1.25);
+    const std::vector<double> x_master =
+      graded_coordinates(h_master, 2. * b, depth, 1.25);
+    const std::vector<double> y_master = x_master;
+    const auto bottom = [radius](const double x) {
+      return radius - std::sqrt(radius * radius - x * x);
+    };
+    const unsigned int ny_master = y_master.size() - 1;
+    const std::string  name =
+      "hertz_" + std::to_string(cells_per_half_width);
+    write_blocks(
+      name + ".msh",
+      {{static_cast<unsigned int>(x_slave.size() - 1),
+        static_cast<unsigned int>(y_slave.size() - 1),
+        [&](const unsigned int i, const unsigned int j) {
+          const double x = x_slave[i];
+          return Point<2>(x,
+                          bottom(x) +
+                            (height - bottom(x)) * y_slave[j] / height);
+        },
+        1,
+        3,
+        4,
+        7},
+       {static_cast<unsigned int>(x_master.size() - 1),
+        ny_master,
+        [&](const unsigned int i, const unsigned int j) {
+          return Point<2>(x_master[i], -y_master[ny_master - j]);
+        },
+        2,
+        6,
+        5,
+        7}},
+      {{2, 1, "cylinder"},
+       {2, 2, "foundation"},
+       {1, 3, "cylinder_bottom"},
+       {1, 4, "cylinder_top"},
+       {1, 5, "foundation_top"},
+       {1, 6, "foundation_bottom"},
+       {1, 7, "symmetry"}});
+
+    std::ostringstream prm;
+    prm.precision(17);
+    prm << "subsection Mesh\n"
+        << "  set Source = gmsh\n"
+        << "  set Gmsh file = " << name << ".msh\n"
+        << "end\n"
+        << "subsection Materials\n"
+        << "  set Bodies = cylinder, foundation\n"
+        << "  subsection cylinder\n"
+        << "    set Young's modulus = " << e1 << "\n"
+        << "    set Poisson's ratio = " << nu1 << "\n"
+        << "  end\n"
+        << "  subsection foundation\n"
+        << "    set Young's modulus = " << e2 << "\n"
+        << "    set Poisson's ratio = " << nu2 << "\n"
+        << "  end\n"
+        << "end\n"
+        << "subsection Boundary conditions\n"
+        << "  set Boundaries = symmetry, foundation_bottom, cylinder_top\n"
+        << "  subsection symmetry\n"
+        << "    set Mechanical type = displacement\n"
+        << "    set Constrained components = x\n"
+        << "  end\n"
+        << "  subsection foundation_bottom\n"
+        << "    set Mechanical type = displacement\n"
+        << "    set Constrained components = y\n"
+        << "  end\n"
+        << "  subsection cylinder_top\n"
+        << "    set Mechanical type = pressure\n"
+        << "    set Pressure = " << top_pressure << " * t\n"
+        << "  end\n"
+        << "end\n"
+        << "subsection Time\n"
+        << "  set End time = 1\n"
+        << "  set Time step = 1\n"
+        << "end\n"
+        << "subsection Contact\n"
+        << "  set Pairs = contact\n"
+        << "  subsection contact\n"
+        << "    set Slave boundary = cylinder_bottom\n"
+        << "    set Master boundary = foundation_top\n"
+        << "  end\n"
+        << "end\n"
+        << direct_solver_and_output(name);
+    const auto parameters = parameters_from_text(name + ".prm", prm.str());
+    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    problem.run();
+    EXPECT_TRUE(problem.run_summary().stable());
+
+    // Force balance of the cylinder: the vertical resultant of the contact
+    // pressure on the foundation is the load q W (half model). Not to
+    // round-off: at the node on the symmetry line the averaged nodal normal
+    // leans by about h / (2 R) while its force is vertical (measured 1.7e-7
+    // at h = b / 4, 2.2e-8 at b / 8). (The horizontal resultant, the
+    // spreading push of the inclined pressure, goes into the symmetry
+    // line.)
+    const auto results = problem.contact()->interface_results();
+    EXPECT_NEAR(results[0].resultant[1], -force / 2., 1e-6 * force);
+
+    HertzErrors errors{h_slave,
+                       0.,
+                       0.,
+                       0.,
+                       problem.elasticity().last_newton_iteration_count(),
+                       results[0].active_nodes};
+    const double p0 = hertz.peak_pressure();
+    for (const auto &node : problem.contact()->slave_nodes(0))
+      {
+        if (node.reference[0] == 0.)
+          errors.peak = std::abs(node.pressure / p0 - 1.);
+        errors.profile =
+          std::max(errors.profile,
+                   std::abs(node.pressure - hertz.pressure(node.reference[0])) /
+                     p0);
+      }
+    errors.half_width = std::abs(results[0].area / b - 1.);
+    return errors;
+  }
+
+  TEST(Hertz, LineContactConvergesToTheClosedForm)
+  {
+    std::vector<HertzErrors> errors;
+    for (const unsigned int cells : {4u, 8u, 16u, 32u})
+      errors.push_back(run_hertz(cells));
+    std::cout << "Hertz 2D: h / b, |p0_h / p0 - 1|, |b_h / b - 1|, "
+                 "max |p_h - p| / p0, Newton iterations, active nodes\n";
+    for (const HertzErrors &e : errors)
+      std::cout << e.h / 0.02 << ", " << e.peak << ", " << e.half_width << ", "
+                << e.profile << ", " << e.newton_iterations << ", "
+                << e.contact_nodes << "\n";
+    for (unsigned int i = 1; i < errors.size(); ++i)
+      std::cout << "observed orders " << i << ": "
+                << std::log2(errors[i - 1].peak / errors[i].peak) << ", "
+                << std::log2(errors[i - 1].half_width / errors[i].half_width)
+                << ", "
+                << std::log2(errors[i - 1].profile / errors[i].profile)
+                << "\n";
+    std::cout << std::flush;
+
+    // The half-width converges with order 1 (measured 1.04, 1.07, 1.16;
+    // 1.27 % at h = b / 32); the peak pressure reaches 0.1 % at b / 16 and
+    // b / 32 (0.086 %, 0.11 %: the floor of the model, a finite cylinder
+    // and foundation 20 b wide, contact in the deformed configuration at
+    // p0 / E1 = 0.7 %); the pressure profile, whose slope is infinite at
+    // x = b, converges slower (13 % to 4.1 %).
+    const HertzErrors &finest = errors.back();
+    EXPECT_LT(finest.half_width, 0.02);
+    EXPECT_LT(finest.peak, 3e-3);
+    EXPECT_LT(errors[errors.size() - 2].peak, 3e-3);
+    EXPECT_LT(finest.profile, 0.06);
+    for (unsigned int i = 1; i < errors.size(); ++i)
+      {
+        const double order =
+          std::log2(errors[i - 1].half_width / errors[i].half_width);
+        EXPECT_GT(order, 0.8);
+        EXPECT_LT(order, 1.4);
+      }
+    EXPECT_LT(finest.profile, 0.5 * errors.front().profile);
+  }
+} // namespace
