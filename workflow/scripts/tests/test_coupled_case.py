@@ -227,3 +227,19 @@ def test_the_coupled_benchmark_runs_at_its_smallest_size(repository, coupled_too
                 "iterations_per_step", "step_s", "fluid_s", "solid_s", "transfer_s", "exchange_s"):
         assert key in line, key
     assert line["stable"], line["reason"]
+
+
+def test_a_3d_layer_of_hexahedra_couples_and_conserves_the_force(tmp_path, coupled_tools):
+    """The 3D path: the solid's hexahedra (deal.II's lexicographic vertices, sent in gmsh's
+    order) on polyhedral fluid cells; a wrong node order would be an inverted cell."""
+    # Two steps of nu dt / h^2 = 4 at 8 cells across the height.
+    parameters = {**PARAMETERS, "dim": 3, "width": 0.2, "end_time": 2 * 4.0 * (0.1 / 8) ** 2 / 0.01}
+    scene = coupled_scenes.couette_layer_scene(parameters, 8, {**COUPLING, "transport": "files"})
+    log = io.StringIO()
+    metrics = coupled_case.run_coupled_case(scene, tmp_path / "fluid", coupled_tools,
+                                            {"fluid": 1, "solid": 1}, 300, log)
+    assert metrics["stable"], metrics["reason"] + log.getvalue()
+    assert metrics["coupling"]["steps"] >= 2
+    assert metrics["coupling"]["force_conservation_defect_max"] < 1e-12
+    probes = final_probes(tmp_path / "solid")
+    assert probes["mid_height"][1] > 0, "the flow shears the layer along +x"
