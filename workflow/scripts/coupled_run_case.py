@@ -5,14 +5,13 @@ A failed run, and measurements that fail on what the run wrote, are recorded in 
 (stable: false and the reason); the job itself succeeds so the sweep goes on.
 """
 
-import importlib
 import signal
 import sys
 import traceback
 from pathlib import Path
 
 import coupled_case
-import fluid_case
+from fluid_run_case import finish_case
 
 
 def run(scene: dict, study_name: str, study: dict, case: str, analysis: str, output: Path,
@@ -25,17 +24,7 @@ def run(scene: dict, study_name: str, study: dict, case: str, analysis: str, out
         metrics = {"stable": False, "reason": f"driver failed: {type(error).__name__}: {error}",
                    "ranks": ranks, "cells": None, "wall_seconds": {"total": 0.0},
                    "coupling": {}}
-    metrics = {"study": study_name, "case": case, **metrics}
-    if metrics["stable"]:
-        try:
-            metrics.update(importlib.import_module(analysis).case_metrics(scene, case_dir, metrics, study))
-        except Exception as error:  # noqa: BLE001 (any failure is the case's verdict)
-            print(traceback.format_exc(), file=log)
-            metrics["stable"] = False
-            metrics["reason"] = f"analysis failed: {type(error).__name__}: {error}"
-    fluid_case.write_metrics(metrics, output)
-    print(f"{output}: stable {metrics['stable']} ({metrics['reason']})", file=log, flush=True)
-    return metrics
+    return finish_case(metrics, study_name, case, analysis, scene, case_dir, study, output, log)
 
 
 def main(snakemake) -> None:

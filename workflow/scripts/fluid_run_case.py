@@ -28,11 +28,18 @@ def run(spec: dict, study_name: str, study: dict, case: str, analysis: str | Non
                    "wall_seconds": {"mesh": 0.0, "decompose": 0.0, "solver": 0.0,
                                     "reconstruct": 0.0, "total": 0.0},
                    "bodies": {}, "spec": spec}
+    return finish_case(metrics, study_name, case, analysis, metrics["spec"], case_dir, study, output, log)
+
+
+def finish_case(metrics: dict, study_name: str, case: str, analysis: str | None, description: dict,
+                case_dir: Path, study: dict, output: Path, log) -> dict:
+    """A run's metrics with the study's own measurements (the analysis module's
+    case_metrics(description, case_dir, metrics, study), description being the case's spec or
+    scene), written to `output`. A failing analysis makes the case unstable with the reason."""
     metrics = {"study": study_name, "case": case, **metrics}
     if analysis and metrics["stable"]:
         try:
-            extra = importlib.import_module(analysis).case_metrics(
-                metrics["spec"], case_dir, metrics, study)
+            extra = importlib.import_module(analysis).case_metrics(description, case_dir, metrics, study)
             metrics.update(extra)
         except Exception as error:  # noqa: BLE001 (any failure is the case's verdict)
             print(traceback.format_exc(), file=log)

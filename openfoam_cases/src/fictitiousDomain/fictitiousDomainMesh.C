@@ -438,6 +438,30 @@ void Foam::fv::fictitiousDomainMove
 }
 
 
+void Foam::fv::fictitiousDomainSetNodalState
+(
+    ::fsci::fluid::FictitiousDomainBody& body,
+    const fictitiousDomainOverlapCheck& overlapCheck,
+    const word& optionName,
+    const scalar time,
+    const std::vector<double>& positions,
+    const std::vector<double>& velocities
+)
+{
+    try
+    {
+        body.set_nodal_state(positions, velocities);
+    }
+    catch (const fsci::transfer::InputError& error)
+    {
+        FatalErrorInFunction
+            << "fvOption " << optionName << ", coupled solid at t = " << time
+            << ": " << error.what() << exit(FatalError);
+    }
+    overlapCheck.check(body, time);
+}
+
+
 Foam::scalar Foam::fv::fictitiousDomainHeatCapacity(const fvMesh& mesh)
 {
     if (!mesh.foundObject<IOdictionary>("transportProperties"))

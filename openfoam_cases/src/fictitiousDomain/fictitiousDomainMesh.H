@@ -141,6 +141,19 @@ std::unique_ptr<::fsci::fluid::FictitiousDomainBody> fictitiousDomainCoupledBody
     const word& optionName
 );
 
+// The coupled solid's nodal state (a state message of the coupler) into the
+// body, then the leaving-the-domain check; arrays of the wrong size are a
+// fatal error naming the option and the time.
+void fictitiousDomainSetNodalState
+(
+    ::fsci::fluid::FictitiousDomainBody& body,
+    const fictitiousDomainOverlapCheck& overlapCheck,
+    const word& optionName,
+    const scalar time,
+    const std::vector<double>& positions,
+    const std::vector<double>& velocities
+);
+
 // rho*Cp of constant/transportProperties when both are there (the heat of
 // the penalty in watts), else 1 (kinematic heat, K m^3/s).
 scalar fictitiousDomainHeatCapacity(const fvMesh& mesh);

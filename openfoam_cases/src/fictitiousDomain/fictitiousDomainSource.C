@@ -168,18 +168,11 @@ void Foam::fv::fictitiousDomainSource::attachToCoupler()
             const std::vector<double>&
         )
         {
-            try
-            {
-                body_->set_nodal_state(positions, velocities);
-            }
-            catch (const fsci::transfer::InputError& error)
-            {
-                FatalErrorInFunction
-                    << "fvOption " << name_ << ", coupled solid at t = "
-                    << mesh_.time().value() << ": " << error.what()
-                    << exit(FatalError);
-            }
-            overlapCheck_->check(*body_, mesh_.time().value());
+            fictitiousDomainSetNodalState
+            (
+                *body_, *overlapCheck_, name_, mesh_.time().value(),
+                positions, velocities
+            );
             copyCellData();
         };
     hooks.add_reaction =

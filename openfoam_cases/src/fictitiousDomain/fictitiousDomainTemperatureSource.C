@@ -129,19 +129,12 @@ void Foam::fv::fictitiousDomainTemperatureSource::attachToCoupler()
             const std::vector<double>& temperatures
         )
         {
-            try
-            {
-                body_->set_nodal_state(positions, velocities);
-            }
-            catch (const fsci::transfer::InputError& error)
-            {
-                FatalErrorInFunction
-                    << "fvOption " << name_ << ", coupled solid at t = "
-                    << mesh_.time().value() << ": " << error.what()
-                    << exit(FatalError);
-            }
+            fictitiousDomainSetNodalState
+            (
+                *body_, *overlapCheck_, name_, mesh_.time().value(),
+                positions, velocities
+            );
             setNodalTemperature(temperatures);
-            overlapCheck_->check(*body_, mesh_.time().value());
             fictitiousDomainCopyCoveredFraction(*body_, chi_);
         };
     hooks.add_reaction =
