@@ -3,9 +3,12 @@
 #include "solid_dealii/input_error.h"
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <deal.II/numerics/data_out.h>
+#include <array>
 #include <filesystem>
+#include <map>
 
 namespace fsci::solid
 {
@@ -51,7 +54,8 @@ namespace fsci::solid
     const double                                      time,
     const ElasticitySolver<dim>                      &elasticity,
     const typename ElasticitySolver<dim>::VectorType &velocity,
-    const HeatSolver<dim>                            &heat)
+    const HeatSolver<dim>                            &heat,
+    const MortarContact<dim>                         *contact)
   {
     const OutputParameters &output = model.parameters.output;
     const std::vector<DataComponentInterpretation::DataComponentInterpretation>
@@ -96,6 +100,55 @@ namespace fsci::solid
       data_out.add_data_vector(stress_components[c],
                                stress_names[c],
                                DataOut<dim>::type_cell_data);
+    // Contact: pressure, gap and active set at the slave vertices, as
+    // scalar fields on the temperature's (vertex) degrees of freedom.
+    using VectorType = typename ElasticitySolver<dim>::VectorType;
+    std::vector<VectorType> contact_fields;
+    if (contact != nullptr)
+      {
+        std::map<types::global_dof_index, std::array<double, 3>> at_vertex;
+        for (unsigned int i = 0; i < contact->n_interfaces(); ++i)
+          for (const auto &node : contact->slave_nodes(i))
+            at_vertex[node.first_dof] = {
+              {node.pressure, node.gap, node.active ? 1. : 0.}};
+        IndexSet relevant;
+        DoFTools::extract_locally_relevant_dofs(heat.dof_handler(), relevant);
+        std::vector<VectorType> owned(
+          3, VectorType(heat.locally_owned_dofs(), model.communicator));
+        for (const auto &cell : elasticity.dof_handler().active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              const typename DoFHandler<dim>::active_cell_iterator
+                heat_cell(&model.triangulation,
+                          cell->level(),
+                          cell->index(),
+                          &heat.dof_handler());
+              for (const unsigned int v : cell->vertex_indices())
+                {
+                  const auto found = at_vertex.find(cell->vertex_dof_index(v, 0));
+                  const types::global_dof_index dof =
+                    heat_cell->vertex_dof_index(v, 0);
+                  if (found != at_vertex.end() && owned[0].in_local_range(dof))
+                    for (unsigned int f = 0; f < 3; ++f)
+                      owned[f](dof) = found->second[f];
+                }
+            }
+        for (VectorType &field : owned)
+          {
+            field.compress(VectorOperation::insert);
+            contact_fields.emplace_back(heat.locally_owned_dofs(),
+                                        relevant,
+                                        model.communicator);
+            contact_fields.back() = field;
+          }
+        const std::vector<std::string> names = {"contact_pressure",
+                                                "contact_gap",
+                                                "contact_active"};
+        for (unsigned int f = 0; f < 3; ++f)
+          data_out.add_data_vector(heat.dof_handler(),
+                                   contact_fields[f],
+                                   names[f]);
+      }
     data_out.build_patches(model.parameters.mesh.polynomial_degree);
 
     // No merging of duplicate vertices: the stresses are cell-wise constant

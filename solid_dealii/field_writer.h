@@ -3,6 +3,7 @@
 
 #include "solid_dealii/elasticity_solver.h"
 #include "solid_dealii/heat_solver.h"
+#include "solid_dealii/mortar_contact.h"
 
 #include <deal.II/base/data_out_base.h>
 #include <string>
@@ -15,7 +16,9 @@ namespace fsci::solid
    * XDMF file that lists all of them with their times, rewritten at every
    * step so that a run that stops early leaves a readable series. Fields:
    * displacement, velocity, temperature (nodal), stress components and von
-   * Mises stress (cell averages).
+   * Mises stress (cell averages); with contact also contact_pressure (Pa),
+   * contact_gap (m) and contact_active (1 or 0) on the vertices of the slave
+   * boundaries (0 elsewhere).
    */
   template <int dim>
   class FieldWriter
@@ -32,7 +35,8 @@ namespace fsci::solid
           const double                                      time,
           const ElasticitySolver<dim>                      &elasticity,
           const typename ElasticitySolver<dim>::VectorType &velocity,
-          const HeatSolver<dim>                            &heat);
+          const HeatSolver<dim>                            &heat,
+          const MortarContact<dim> *contact = nullptr);
 
     /** The XDMF file (inside Output/Directory). */
     std::string

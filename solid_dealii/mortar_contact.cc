@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/fe/fe.h>
 #include <limits>
@@ -273,6 +274,7 @@ namespace fsci::solid
   MortarContact<dim>::update_geometry(const VectorType &displacement,
                                       const AffineConstraints<double> &dirichlet)
   {
+    Timer timer;
     gather_surfaces(displacement, dirichlet);
     for (Interface &interface : interfaces)
       {
@@ -310,6 +312,7 @@ namespace fsci::solid
         for (ContactNode &node : interface.contact_nodes)
           node.active = active.count(node.node) > 0;
       }
+    wall_time += timer.wall_time();
   }
 
 
@@ -433,6 +436,7 @@ namespace fsci::solid
   unsigned int
   MortarContact<dim>::update_active_set(const VectorType &residual)
   {
+    Timer timer;
     // The residual at every slave node's degrees of freedom, on every rank.
     std::vector<double> values;
     for (const Interface &interface : interfaces)
@@ -466,6 +470,7 @@ namespace fsci::solid
           }
       }
     all_changes += changes;
+    wall_time += timer.wall_time();
 
     // Cycling: back to an active set of this solve other than the last.
     if (!history.empty() && active != history.back())
@@ -597,6 +602,7 @@ namespace fsci::solid
     for (const ContactNode &node : interfaces.at(interface).contact_nodes)
       {
         SlaveNode slave;
+        slave.first_dof = nodes[node.node].dofs[0];
         slave.reference = nodes[node.node].reference;
         slave.pressure  = node.active ? node.pressure : 0.;
         slave.gap       = node.gap;

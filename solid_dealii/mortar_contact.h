@@ -126,10 +126,22 @@ namespace fsci::solid
       return all_changes;
     }
 
+    /**
+     * Wall time of update_geometry() (gathering, mortar assembly) and
+     * update_active_set() since construction, in s.
+     */
+    double
+    seconds() const
+    {
+      return wall_time;
+    }
+
     /** One slave node of an interface (pair or plane). */
     struct SlaveNode
     {
-      dealii::Point<dim> reference;
+      /** Its x-component degree of freedom (identifies the vertex). */
+      dealii::types::global_dof_index first_dof;
+      dealii::Point<dim>              reference;
       /** Contact pressure p_k in Pa (positive: compression). */
       double pressure = 0.;
       /** g_k in m (positive: open). */
@@ -161,6 +173,13 @@ namespace fsci::solid
     /** The candidate slave nodes of interface i (pairs first, then planes). */
     std::vector<SlaveNode>
     slave_nodes(const unsigned int interface) const;
+
+    /** The number of interfaces: pairs and planes. */
+    unsigned int
+    n_interfaces() const
+    {
+      return interfaces.size();
+    }
 
   private:
     /** A vertex of a contact surface, as gathered from its owner. */
@@ -242,6 +261,7 @@ namespace fsci::solid
     std::vector<std::set<std::pair<unsigned int, dealii::types::global_dof_index>>>
                  history;
     unsigned int all_changes = 0;
+    double       wall_time   = 0.;
   };
 } // namespace fsci::solid
 

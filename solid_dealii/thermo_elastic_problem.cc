@@ -51,8 +51,12 @@ namespace fsci::solid
                     velocity,
                     heat_solver);
     if (fields)
-      writer.write(
-        step, solid_model.time(), *elasticity_solver, velocity, heat_solver);
+      writer.write(step,
+                   solid_model.time(),
+                   *elasticity_solver,
+                   velocity,
+                   heat_solver,
+                   contact());
     last_good_written = fields || interval == 0;
     if (!force)
       write_contact();
@@ -310,6 +314,8 @@ namespace fsci::solid
                           newton->linear_solve_seconds());
         summary.set_value("newton_linear_solves",
                           newton->total_newton_iterations());
+        if (newton->contact() != nullptr)
+          summary.set_value("contact_seconds", newton->contact()->seconds());
       }
     summary.write(summary_file(), solid_model.communicator);
   }

@@ -48,7 +48,8 @@ foreach(case_code_text
     "probe_outside|1|the probe 'far' lies outside the mesh"
     "output_directory_not_creatable|1|entry 'Output/Directory'"
     "time_step_not_dividing|1|entry 'Time/Time step'"
-    "triangles|1|triangles.msh': 2 triangles")
+    "triangles|1|triangles.msh': 2 triangles"
+    "contact_paired_with_itself|1|entry 'Contact/press/Master boundary'")
   string(REPLACE "|" ";" case_code_text "${case_code_text}")
   list(GET case_code_text 0 case)
   list(GET case_code_text 1 code)

@@ -8,6 +8,7 @@
 #include "solid_dealii/tests/solid_test_support.h"
 #include "solid_dealii/thermo_elastic_problem.h"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -39,7 +40,8 @@ namespace
    * tests compare to 1e-8 and below) and no fields.
    */
   std::string
-  direct_solver_and_output(const std::string &name)
+  direct_solver_and_output(const std::string &name,
+                           const unsigned int interval = 0)
   {
     return "subsection Linear solver\n"
            "  set Type = direct\n"
@@ -48,7 +50,9 @@ namespace
            "  set Directory = " +
            name +
            "_output\n"
-           "  set Interval = 0\n"
+           "  set Interval = " +
+           std::to_string(interval) +
+           "\n"
            "end\n";
   }
 
@@ -170,56 +174,69 @@ namespace
   constexpr double contact_pressure = pressure / (1. + lateral_strain);
 
   /**
-   * The unit square (4 × 4 cells, E = 1 GPa, ν = 0.3) on a rigid plane
-   * through `plane_point` with the normal (0, 1), held in x on x = 0 and
-   * pressed by a uniform pressure on y = 1: σ_yy = −p, σ_xx = 0, and the
-   * contact pressure p at every node of y = 0.
+   * The unit square (4 × 4 cells) or cube (3 × 3 × 3), E = 1 GPa, ν = 0.3,
+   * on the rigid plane {x_dim = height} with the normal along the last
+   * axis, held in x on x = 0 (and in y on y = 0 in 3D) and pressed by a
+   * uniform pressure p on its top: σ = −p along the last axis, the lateral
+   * stresses zero, every node of the bottom in contact.
    */
   std::string
-  block_on_plane(const std::string &name, const std::string &plane_point)
+  box_on_plane(const unsigned int dim,
+               const std::string &name,
+               const double       height,
+               const unsigned int interval = 0)
   {
-    return "subsection Mesh\n"
-           "  set Subdivisions = 4, 4\n"
-           "end\n"
-           "subsection Materials\n"
-           "  subsection solid\n"
-           "    set Young's modulus = 1e9\n"
-           "    set Poisson's ratio = 0.3\n"
-           "  end\n"
-           "end\n"
-           "subsection Boundary conditions\n"
-           "  set Boundaries = x_min, y_max\n"
-           "  subsection x_min\n"
-           "    set Mechanical type = displacement\n"
-           "    set Constrained components = x\n"
-           "  end\n"
-           "  subsection y_max\n"
-           "    set Mechanical type = pressure\n"
-           "    set Pressure = 1e6\n"
-           "  end\n"
-           "end\n"
-           "subsection Contact\n"
-           "  set Rigid planes = floor\n"
-           "  subsection floor\n"
-           "    set Slave boundary = y_min\n"
-           "    set Point = " +
-           plane_point +
-           "\n"
-           "    set Normal = 0, 1\n"
-           "  end\n"
-           "end\n" +
-           direct_solver_and_output(name);
+    const bool         three = dim == 3;
+    std::ostringstream text;
+    text << "subsection Mesh\n"
+         << "  set Dimension = " << dim << "\n"
+         << "  set Lower corner = " << (three ? "0, 0, 0" : "0, 0") << "\n"
+         << "  set Upper corner = " << (three ? "1, 1, 1" : "1, 1") << "\n"
+         << "  set Subdivisions = " << (three ? "3, 3, 3" : "4, 4") << "\n"
+         << "end\n"
+         << "subsection Materials\n"
+         << "  subsection solid\n"
+         << "    set Young's modulus = 1e9\n"
+         << "    set Poisson's ratio = 0.3\n"
+         << "    set Body force = " << (three ? "0; 0; 0" : "0; 0") << "\n"
+         << "  end\n"
+         << "end\n"
+         << "subsection Boundary conditions\n"
+         << "  set Boundaries = x_min, " << (three ? "y_min, z_max" : "y_max")
+         << "\n"
+         << "  subsection x_min\n"
+         << "    set Mechanical type = displacement\n"
+         << "    set Constrained components = x\n"
+         << "  end\n";
+    if (three)
+      text << "  subsection y_min\n"
+           << "    set Mechanical type = displacement\n"
+           << "    set Constrained components = y\n"
+           << "  end\n";
+    text << "  subsection " << (three ? "z_max" : "y_max") << "\n"
+         << "    set Mechanical type = pressure\n"
+         << "    set Pressure = 1e6\n"
+         << "  end\n"
+         << "end\n"
+         << "subsection Contact\n"
+         << "  set Rigid planes = floor\n"
+         << "  subsection floor\n"
+         << "    set Slave boundary = " << (three ? "z_min" : "y_min") << "\n"
+         << "    set Point = " << (three ? "0, 0, " : "0, ") << height << "\n"
+         << "    set Normal = " << (three ? "0, 0, 1" : "0, 1") << "\n"
+         << "  end\n"
+         << "end\n"
+         << direct_solver_and_output(name, interval);
+    return text.str();
   }
 
-  /**
-   * Every slave node active with the contact pressure p / (1 + ε_xx) to
-   * `tolerance` relative.
-   */
+  /** Every slave node active with `expected` to `tolerance` relative. */
   template <int dim>
   void
   expect_uniform_pressure(const fsci::solid::MortarContact<dim> &contact,
                           const unsigned int                     interface,
                           const unsigned int                     n_nodes,
+                          const double                           expected,
                           const double                           tolerance)
   {
     const auto nodes = contact.slave_nodes(interface);
@@ -229,11 +246,11 @@ namespace
       {
         EXPECT_TRUE(node.active) << "at " << node.reference;
         deviation =
-          std::max(deviation, std::abs(node.pressure / contact_pressure - 1.));
+          std::max(deviation, std::abs(node.pressure / expected - 1.));
       }
     EXPECT_LT(deviation, tolerance);
-    std::cout << "contact pressure: max relative deviation from p / (1 + "
-                 "eps_xx) = "
+    std::cout << "contact pressure: max relative deviation from "
+              << expected << " Pa = "
               << deviation << std::endl;
   }
 
@@ -241,12 +258,12 @@ namespace
   {
     const auto parameters =
       parameters_from_text("block_on_plane.prm",
-                           block_on_plane("block_on_plane", "0, 0"));
+                           box_on_plane(2, "block_on_plane", 0.));
     fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
     problem.run();
     ASSERT_TRUE(problem.run_summary().stable());
     ASSERT_NE(problem.contact(), nullptr);
-    expect_uniform_pressure(*problem.contact(), 0, 5, 1e-8);
+    expect_uniform_pressure(*problem.contact(), 0, 5, contact_pressure, 1e-8);
     SymmetricTensor<2, 2> expected;
     expected[1][1] = -pressure;
     EXPECT_LT(problem.elasticity().max_stress_deviation(expected),
@@ -263,19 +280,83 @@ namespace
                 1e-8 * pressure);
   }
 
+  TEST(RigidPlane, ContactFieldsAreWrittenWithTheStep)
+  {
+    const auto parameters =
+      parameters_from_text("contact_fields.prm",
+                           box_on_plane(2, "contact_fields", 0., 1));
+    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    problem.run();
+    ASSERT_TRUE(problem.run_summary().stable());
+    MPI_Barrier(MPI_COMM_WORLD);
+    std::ifstream      xdmf("contact_fields_output/solid.xdmf");
+    std::ostringstream text;
+    text << xdmf.rdbuf();
+    for (const std::string field :
+         {"contact_pressure", "contact_gap", "contact_active"})
+      expect_mentions(text.str(), "Attribute Name=\"" + field + "\"");
+    std::ifstream csv("contact_fields_output/solid_contact.csv");
+    std::string   header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    EXPECT_EQ(header, "time,interface,force,resultant_x,resultant_y,area,"
+                      "active_nodes");
+    expect_mentions(row, "0,floor,");
+    EXPECT_EQ(row.substr(row.rfind(',')), ",5");
+  }
+
+  /**
+   * 3D, the unit contact face pressed by p along z with free lateral faces
+   * (E = 1 GPa, ν = 0.3): uniaxial stress σ_zz = −p, the face widened by
+   * ε = ν p / E in x and y, so every slave node carries p / (1 + ε)²; the
+   * force p, the resultant −p along z, the area (1 + ε)².
+   */
+  void
+  expect_uniaxial_contact_state(const fsci::solid::SolidParameters &parameters,
+                                const unsigned int                  n_nodes)
+  {
+    fsci::solid::ThermoElasticProblem<3> problem(parameters, MPI_COMM_WORLD);
+    problem.run();
+    ASSERT_TRUE(problem.run_summary().stable());
+    const double strain = 0.3 * pressure / 1e9;
+    expect_uniform_pressure(*problem.contact(),
+                            0,
+                            n_nodes,
+                            pressure / ((1. + strain) * (1. + strain)),
+                            1e-8);
+    SymmetricTensor<2, 3> expected;
+    expected[2][2] = -pressure;
+    EXPECT_LT(problem.elasticity().max_stress_deviation(expected),
+              1e-8 * pressure);
+    const auto results = problem.contact()->interface_results();
+    EXPECT_NEAR(results[0].force, pressure, 1e-8 * pressure);
+    EXPECT_NEAR(results[0].resultant[2], -pressure, 1e-8 * pressure);
+    EXPECT_NEAR(results[0].area, (1. + strain) * (1. + strain), 1e-12);
+  }
+
+  TEST(RigidPlane, CubePressedOnAPlaneCarriesAUniformContactPressure)
+  {
+    // 3D: the unit cube (3 × 3 × 3 cells) on the plane z = 0, held in x on
+    // x = 0 and in y on y = 0, pressed on z = 1.
+    const auto parameters =
+      parameters_from_text("cube_on_plane.prm",
+                           box_on_plane(3, "cube_on_plane", 0.));
+    expect_uniaxial_contact_state(*parameters, 16);
+  }
+
   TEST(RigidPlane, InitialPenetrationIsResolvedInTheFirstSolve)
   {
     // The plane at y = 0.01 cuts 1 cm into the block at rest.
     const auto parameters =
       parameters_from_text("initial_penetration.prm",
-                           block_on_plane("initial_penetration", "0, 0.01"));
+                           box_on_plane(2, "initial_penetration", 0.01));
     fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
     problem.run();
     ASSERT_TRUE(problem.run_summary().stable());
     EXPECT_NEAR(problem.elasticity().boundary_mean_displacement(2, 1),
                 0.01,
                 1e-12);
-    expect_uniform_pressure(*problem.contact(), 0, 5, 1e-8);
+    expect_uniform_pressure(*problem.contact(), 0, 5, contact_pressure, 1e-8);
   }
 
 
@@ -386,6 +467,29 @@ namespace
   }
 
   /**
+   * The end of both patch tests' parameter files: the pressure p on
+   * upper_top (closing the Boundary conditions section), the pair
+   * upper_bottom (slave) on lower_top, the solver and the output.
+   */
+  std::string
+  patch_load_and_pair(const std::string &name)
+  {
+    return "  subsection upper_top\n"
+           "    set Mechanical type = pressure\n"
+           "    set Pressure = 1e6\n"
+           "  end\n"
+           "end\n"
+           "subsection Contact\n"
+           "  set Pairs = interface\n"
+           "  subsection interface\n"
+           "    set Slave boundary = upper_bottom\n"
+           "    set Master boundary = lower_top\n"
+           "  end\n"
+           "end\n" +
+           direct_solver_and_output(name);
+  }
+
+  /**
    * The contact patch test: the upper block (slave, the finer mesh) pressed
    * on the lower one (master) by a uniform pressure, both E = 1 GPa, ν =
    * 0.3, held in x on x = 0 and in y on y = 0. The exact state is
@@ -425,24 +529,13 @@ namespace
         "  subsection lower_bottom\n"
         "    set Mechanical type = displacement\n"
         "    set Constrained components = y\n"
-        "  end\n"
-        "  subsection upper_top\n"
-        "    set Mechanical type = pressure\n"
-        "    set Pressure = 1e6\n"
-        "  end\n"
-        "end\n"
-        "subsection Contact\n"
-        "  set Pairs = interface\n"
-        "  subsection interface\n"
-        "    set Slave boundary = upper_bottom\n"
-        "    set Master boundary = lower_top\n"
-        "  end\n"
-        "end\n" +
-        direct_solver_and_output(name));
+        "  end\n" +
+        patch_load_and_pair(name));
     fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
     problem.run();
     ASSERT_TRUE(problem.run_summary().stable());
-    expect_uniform_pressure(*problem.contact(), 0, n_upper + 1, 1e-8);
+    expect_uniform_pressure(
+      *problem.contact(), 0, n_upper + 1, contact_pressure, 1e-8);
     SymmetricTensor<2, 2> expected;
     expected[1][1] = -pressure;
     EXPECT_LT(problem.elasticity().max_stress_deviation(expected),
@@ -519,8 +612,10 @@ namespace
 
   struct HertzErrors
   {
-    double h, peak, half_width, profile;
+    double       h, peak, half_width, profile;
     unsigned int newton_iterations, contact_nodes;
+    /** Wall time of the run and its parts (contact, assembly, solves). */
+    double seconds, contact_seconds, assembly_seconds, solve_seconds;
   };
 
   /**
@@ -655,7 +750,12 @@ namespace
                        0.,
                        0.,
                        problem.elasticity().last_newton_iteration_count(),
-                       results[0].active_nodes};
+                       results[0].active_nodes,
+                       summary_value(problem.run_summary(), "wall_time_seconds"),
+                       summary_value(problem.run_summary(), "contact_seconds"),
+                       summary_value(problem.run_summary(), "assembly_seconds"),
+                       summary_value(problem.run_summary(),
+                                     "linear_solve_seconds")};
     const double p0 = hertz.peak_pressure();
     for (const auto &node : problem.contact()->slave_nodes(0))
       {
@@ -676,11 +776,14 @@ namespace
     for (const unsigned int cells : {4u, 8u, 16u, 32u})
       errors.push_back(run_hertz(cells));
     std::cout << "Hertz 2D: h / b, |p0_h / p0 - 1|, |b_h / b - 1|, "
-                 "max |p_h - p| / p0, Newton iterations, active nodes\n";
+                 "max |p_h - p| / p0, Newton iterations, active nodes, run s, "
+                 "contact s, assembly s, linear solve s\n";
     for (const HertzErrors &e : errors)
       std::cout << e.h / 0.02 << ", " << e.peak << ", " << e.half_width << ", "
                 << e.profile << ", " << e.newton_iterations << ", "
-                << e.contact_nodes << "\n";
+                << e.contact_nodes << ", " << e.seconds << ", "
+                << e.contact_seconds << ", " << e.assembly_seconds << ", "
+                << e.solve_seconds << "\n";
     for (unsigned int i = 1; i < errors.size(); ++i)
       std::cout << "observed orders " << i << ": "
                 << std::log2(errors[i - 1].peak / errors[i].peak) << ", "
@@ -709,5 +812,123 @@ namespace
         EXPECT_LT(order, 1.4);
       }
     EXPECT_LT(finest.profile, 0.5 * errors.front().profile);
+  }
+
+
+  /**
+   * 3D: a gmsh 2.2 file of the cube "lower" = [0, 1]³ (n_lower³ hexahedra)
+   * and "upper" = [0, 1]² × [1, 2] (n_upper³), each with its own nodes, and
+   * the boundaries lower_bottom (z = 0), lower_top, upper_bottom (z = 1),
+   * upper_top, x0 (x = 0) and y0 (y = 0) of both.
+   */
+  void
+  write_two_cube_mesh(const std::string &file_name,
+                      const unsigned int n_lower,
+                      const unsigned int n_upper)
+  {
+    if (!is_root())
+      return;
+    std::ostringstream nodes, elements;
+    unsigned int       n_nodes = 0, n_elements = 0;
+    const auto         cube    = [&](const unsigned int n,
+                            const double       z0,
+                            const int          body,
+                            const int          bottom,
+                            const int          top) {
+      const unsigned int first = n_nodes + 1;
+      for (unsigned int k = 0; k <= n; ++k)
+        for (unsigned int j = 0; j <= n; ++j)
+          for (unsigned int i = 0; i <= n; ++i)
+            nodes << ++n_nodes << ' ' << double(i) / n << ' ' << double(j) / n
+                  << ' ' << z0 + double(k) / n << '\n';
+      const auto node =
+        [&](const unsigned int i, const unsigned int j, const unsigned int k) {
+          return first + (k * (n + 1) + j) * (n + 1) + i;
+        };
+      for (unsigned int k = 0; k < n; ++k)
+        for (unsigned int j = 0; j < n; ++j)
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              elements << ++n_elements << " 5 2 " << body << ' ' << body;
+              for (const unsigned int kk : {k, k + 1})
+                elements << ' ' << node(i, j, kk) << ' ' << node(i + 1, j, kk)
+                         << ' ' << node(i + 1, j + 1, kk) << ' '
+                         << node(i, j + 1, kk);
+              elements << '\n';
+            }
+      const auto quad = [&](const int tag, const std::array<unsigned int, 4> &q) {
+        elements << ++n_elements << " 3 2 " << tag << ' ' << tag;
+        for (const unsigned int v : q)
+          elements << ' ' << v;
+        elements << '\n';
+      };
+      for (unsigned int a = 0; a < n; ++a)
+        for (unsigned int b = 0; b < n; ++b)
+          {
+            quad(bottom,
+                 {{node(a, b, 0), node(a + 1, b, 0), node(a + 1, b + 1, 0),
+                   node(a, b + 1, 0)}});
+            quad(top,
+                 {{node(a, b, n), node(a + 1, b, n), node(a + 1, b + 1, n),
+                   node(a, b + 1, n)}});
+            quad(7,
+                 {{node(0, a, b), node(0, a + 1, b), node(0, a + 1, b + 1),
+                   node(0, a, b + 1)}});
+            quad(8,
+                 {{node(a, 0, b), node(a + 1, 0, b), node(a + 1, 0, b + 1),
+                   node(a, 0, b + 1)}});
+          }
+    };
+    cube(n_lower, 0., 1, 3, 4);
+    cube(n_upper, 1., 2, 5, 6);
+    std::ofstream file(file_name);
+    file << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n"
+         << "$PhysicalNames\n8\n3 1 \"lower\"\n3 2 \"upper\"\n"
+         << "2 3 \"lower_bottom\"\n2 4 \"lower_top\"\n"
+         << "2 5 \"upper_bottom\"\n2 6 \"upper_top\"\n2 7 \"x0\"\n"
+         << "2 8 \"y0\"\n$EndPhysicalNames\n$Nodes\n"
+         << n_nodes << '\n'
+         << nodes.str() << "$EndNodes\n$Elements\n"
+         << n_elements << '\n'
+         << elements.str() << "$EndElements\n";
+  }
+
+  TEST(ContactPatchTest, NonMatchingHexahedraOneToThreeGiveAUniformPressure)
+  {
+    write_two_cube_mesh("contact_patch_3d.msh", 2, 6);
+    const auto parameters = parameters_from_text(
+      "contact_patch_3d.prm",
+      "subsection Mesh\n"
+      "  set Dimension = 3\n"
+      "  set Source = gmsh\n"
+      "  set Gmsh file = contact_patch_3d.msh\n"
+      "end\n"
+      "subsection Materials\n"
+      "  set Bodies = lower, upper\n"
+      "  subsection lower\n"
+      "    set Young's modulus = 1e9\n"
+      "    set Body force = 0; 0; 0\n"
+      "  end\n"
+      "  subsection upper\n"
+      "    set Young's modulus = 1e9\n"
+      "    set Body force = 0; 0; 0\n"
+      "  end\n"
+      "end\n"
+      "subsection Boundary conditions\n"
+      "  set Boundaries = x0, y0, lower_bottom, upper_top\n"
+      "  subsection x0\n"
+      "    set Mechanical type = displacement\n"
+      "    set Constrained components = x\n"
+      "  end\n"
+      "  subsection y0\n"
+      "    set Mechanical type = displacement\n"
+      "    set Constrained components = y\n"
+      "  end\n"
+      "  subsection lower_bottom\n"
+      "    set Mechanical type = displacement\n"
+      "    set Constrained components = z\n"
+      "  end\n" +
+      patch_load_and_pair("contact_patch_3d"));
+    expect_uniaxial_contact_state(*parameters, 49);
   }
 } // namespace
