@@ -134,74 +134,66 @@ int main(int argc, char *argv[])
         // iteration of the coupler, until it starts the next step or ends.
         do
         {
-        const auto passStart = std::chrono::steady_clock::now();
-        if (coupling)
-        {
-            Info<< "Coupling iteration " << coupling->iteration() << endl;
-            if (coupling->iteration() > 0)
+            const auto passStart = std::chrono::steady_clock::now();
+            if (coupling)
             {
-                // Each Picard iteration solves the step from its start (the
-                // bodies restore their multipliers when the state arrives).
-                U == U.oldTime();
-                p == p.oldTime();
-                phi = phi.oldTime();
-                if (solveTemperature)
+                Info<< "Coupling iteration " << coupling->iteration() << endl;
+                if (coupling->iteration() > 0)
                 {
-                    temperature.ref() == temperature->oldTime();
+                    // Each Picard iteration solves the step from its start (the
+                    // bodies restore their multipliers when the state arrives).
+                    U == U.oldTime();
+                    p == p.oldTime();
+                    phi = phi.oldTime();
+                    if (solveTemperature)
+                    {
+                        temperature.ref() == temperature->oldTime();
+                    }
                 }
             }
-        }
 
-        while (pimple.loop())
-        {
-            // ---- Solid coupling hook -------------------------------------
-            // The immersed bodies' data (position, velocity, temperature)
-            // are refreshed here, once per outer iteration, before the
-            // momentum equation uses them. Today the fictitious-domain
-            // fvOptions refresh themselves (they move the body and update
-            // the multiplier when the equation asks for their source);
-            // fvOptions.correct(U) is the call through which a coupled
-            // solid's data will be handed to them (its nodal temperatures
-            // through fictitiousDomainTemperatureSource::
-            // setNodalTemperature).
-            fvOptions.correct(U);
-            // ---------------------------------------------------------------
-
-            #include "UEqn.H"
-            stability.stopIfNonFinite(runTime, U, p, temperatureField);
-
-            while (pimple.correct())
+            while (pimple.loop())
             {
-                #include "pEqn.H"
+                // The bodies' reaction to the latest velocity (their force
+                // rows). A coupled solid's state was handed to them when it
+                // arrived, before this pass.
+                fvOptions.correct(U);
+
+                #include "UEqn.H"
                 stability.stopIfNonFinite(runTime, U, p, temperatureField);
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                    stability.stopIfNonFinite(runTime, U, p, temperatureField);
+                }
+
+                if (solveTemperature)
+                {
+                    #include "TEqn.H"
+                    stability.stopIfNonFinite(runTime, U, p, temperatureField);
+                }
+
+                if (pimple.turbCorr())
+                {
+                    laminarTransport.correct();
+                    turbulence->correct();
+                }
             }
 
-            if (solveTemperature)
+            if (coupling)
             {
-                #include "TEqn.H"
-                stability.stopIfNonFinite(runTime, U, p, temperatureField);
-            }
-
-            if (pimple.turbCorr())
-            {
-                laminarTransport.correct();
-                turbulence->correct();
-            }
-        }
-
-        if (coupling)
-        {
-            coupling->send_reaction
-            (
-                std::chrono::duration<double>
+                coupling->send_reaction
                 (
-                    std::chrono::steady_clock::now() - passStart
-                ).count()
-            );
-            Info<< "Coupling: force conservation defect "
-                << coupling->last_force_defect() << nl << endl;
-            couplingEvent = coupling->receive();
-        }
+                    std::chrono::duration<double>
+                    (
+                        std::chrono::steady_clock::now() - passStart
+                    ).count()
+                );
+                Info<< "Coupling: force conservation defect "
+                    << coupling->last_force_defect() << nl << endl;
+                couplingEvent = coupling->receive();
+            }
         } while (coupling && couplingEvent == CouplingEvent::iterate);
 
         if
