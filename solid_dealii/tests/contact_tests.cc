@@ -618,6 +618,15 @@ namespace
     double seconds, contact_seconds, assembly_seconds, solve_seconds;
   };
 
+  /** A Hertz run: its closed form, its slave cell size, its parameters. */
+  struct HertzCase
+  {
+    HertzLineContact hertz;
+    double           h_slave;
+    std::string      name;
+    std::string      parameter_text;
+  };
+
   /**
    * Hertz 2D, plane strain, half model (x ≥ 0, symmetry on x = 0): an
    * elastic cylinder of radius R = 1 (E1 = 1 GPa, ν1 = 0.3; the slave, its
@@ -627,9 +636,12 @@ namespace
    * load P = 2 q W (whole cylinder) is chosen for b = 0.02 R, 20 b from
    * every other boundary: p0 = E* b / (2 R) = 7.25 MPa, p0 / E1 = 0.7 %.
    * `cells_per_half_width`: slave cells across b, uniform up to 2 b.
+   * `extra_sections` go into the parameter file (before Linear solver).
+   * Writes the mesh.
    */
-  HertzErrors
-  run_hertz(const unsigned int cells_per_half_width)
+  HertzCase
+  hertz_case(const unsigned int cells_per_half_width,
+             const std::string &extra_sections = "")
   {
     const double e1 = 1e9, nu1 = 0.3, e2 = 2e9, nu2 = 0.25;
     const double radius = 1., width = 0.4, height = 0.4, depth = 0.5;
@@ -653,8 +665,9 @@ namespace
       return radius - std::sqrt(radius * radius - x * x);
     };
     const unsigned int ny_master = y_master.size() - 1;
-    const std::string  name =
-      "hertz_" + std::to_string(cells_per_half_width);
+    const std::string  name = "hertz_" +
+                             std::to_string(cells_per_half_width) +
+                             (extra_sections.empty() ? "" : "_modified");
     write_blocks(
       name + ".msh",
       {{static_cast<unsigned int>(x_slave.size() - 1),
@@ -729,8 +742,21 @@ namespace
         << "    set Master boundary = foundation_top\n"
         << "  end\n"
         << "end\n"
-        << direct_solver_and_output(name);
-    const auto parameters = parameters_from_text(name + ".prm", prm.str());
+        << extra_sections << direct_solver_and_output(name);
+    return {hertz, h_slave, name, prm.str()};
+  }
+
+  /** The errors of a Hertz run against the closed form. */
+  HertzErrors
+  run_hertz(const unsigned int cells_per_half_width)
+  {
+    const HertzCase hertz_run = hertz_case(cells_per_half_width);
+    const HertzLineContact &hertz   = hertz_run.hertz;
+    const double            force   = hertz.force;
+    const double            b       = hertz.half_width();
+    const double            h_slave = hertz_run.h_slave;
+    const auto              parameters =
+      parameters_from_text(hertz_run.name + ".prm", hertz_run.parameter_text);
     fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
     problem.run();
     EXPECT_TRUE(problem.run_summary().stable());
@@ -930,5 +956,34 @@ namespace
       "  end\n" +
       patch_load_and_pair("contact_patch_3d"));
     expect_uniaxial_contact_state(*parameters, 49);
+  }
+
+  TEST(Hertz, NewtonStoppedInTheActiveSetSearchEndsTheRunCleanly)
+  {
+    // The active set needs 8 Newton iterations at h = b / 4; with 3 the
+    // load step fails: stable false with the reason, the contact output of
+    // the last good step (t = 0) kept.
+    const HertzCase hertz_run = hertz_case(4,
+                                           "subsection Nonlinear solver\n"
+                                           "  set Maximum iterations = 3\n"
+                                           "end\n");
+    const auto      parameters =
+      parameters_from_text(hertz_run.name + ".prm", hertz_run.parameter_text);
+    fsci::solid::ThermoElasticProblem<2> problem(*parameters, MPI_COMM_WORLD);
+    problem.run();
+    const fsci::solid::RunSummary &summary = problem.run_summary();
+    ASSERT_FALSE(summary.stable());
+    const std::string json = summary.to_json();
+    expect_mentions(json, "\"stable\": false");
+    expect_mentions(json, "step 1 (t = 1)");
+    expect_mentions(json, "Newton did not converge within 3 iterations");
+    EXPECT_EQ(summary_value(summary, "steps_completed"), 1.);
+    MPI_Barrier(MPI_COMM_WORLD);
+    std::ifstream csv(hertz_run.name + "_output/solid_contact.csv");
+    std::string   line;
+    unsigned int  rows = 0;
+    while (std::getline(csv, line))
+      ++rows;
+    EXPECT_EQ(rows, 2u) << "header and the row of t = 0";
   }
 } // namespace
