@@ -7,6 +7,7 @@
 # (its keys join the case's metrics.json); the kind brings its report rule.
 import coupled_case  # noqa: E402 (workflow/scripts is on sys.path, see the Snakefile)
 import elastic_layer_couette  # noqa: E402
+import fsi_stability_map  # noqa: E402
 
 COUPLED_KINDS = {}
 
@@ -16,6 +17,7 @@ def register_coupled_kind(kind, module):
 
 
 register_coupled_kind("elastic_layer_couette", elastic_layer_couette)
+register_coupled_kind("fsi_stability_map", fsi_stability_map)
 
 COUPLED_STUDIES = sorted(name for name, study in STUDIES.items() if study["kind"] in COUPLED_KINDS)
 
@@ -55,6 +57,7 @@ def coupled_study_metrics(wildcards):
 
 localrules:
     elastic_layer_couette_report,
+    fsi_stability_map_report,
 
 
 rule coupled_case:
@@ -106,3 +109,26 @@ rule elastic_layer_couette_report:
         runtime=10,
     script:
         "../scripts/elastic_layer_couette_report.py"
+
+
+rule fsi_stability_map_report:
+    """report.html (the map of verdicts and iterations per scheme; where constant relaxation
+    fails and whether IQN-ILS holds there), summary.csv and the study-level metrics.json."""
+    input:
+        metrics=coupled_study_metrics,
+    output:
+        html="results/{study}/report.html",
+        csv="results/{study}/summary.csv",
+        metrics="results/{study}/metrics.json",
+    wildcard_constraints:
+        study=one_of(studies_of_kind("fsi_stability_map")),
+    params:
+        study=lambda wildcards: STUDIES[wildcards.study],
+    log:
+        "results/{study}/logs/report.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/fsi_stability_map_report.py"

@@ -273,6 +273,9 @@ def run_coupled_case(scene: dict, case_dir, tools: dict, ranks: dict, timeout: f
         metrics["coupling"] = summarise_iterations(read_diagnostics(launch.diagnostics))
         if result["solid"] == 0 and summary and summary["stable"] and fluid_stable:
             metrics["stable"], metrics["reason"] = True, ""
+        elif result["solid"] == 3 and not fluid_stable:
+            # The solid lost the fluid: the fluid's own log says why it stopped.
+            metrics["reason"] = f"fluid: {fluid_reason}"
         elif summary and not summary["stable"]:
             metrics["reason"] = f"solid: {summary['reason']}"
         elif result["solid"] != 0:

@@ -239,3 +239,52 @@ def heated_block_scene(parameters: dict, cells_across: int, coupling: dict) -> d
     return {"fluid": fluid_spec, "solid": solid_sections,
             "coupling": {"exchange_heat": True, "velocity_scale": 1e-3,
                          "temperature_scale": abs(hot - cold), **coupling}}
+
+
+# --- an elastic flap in channel flow (the stability map's scene) ----------------------------
+#
+# A vertical flap (width w, height a) clamped to the lower wall of a 2D channel, a uniform
+# inflow switched on at t = 0: the flow bends it. Newmark in the solid (neo-Hookean), the
+# excess density rho_s - rho_f (negative for a flap lighter than the fluid). No closed form:
+# the scene maps where the partitioned iteration converges over the density ratio, the
+# stiffness and the acceleration scheme.
+
+
+def flap_scene(parameters: dict, density_ratio: float, youngs_modulus: float, coupling: dict) -> dict:
+    length, height = parameters["length"], parameters["height"]
+    cells_across = parameters["cells_across"]
+    cell = height / cells_across
+    fluid = parameters["fluid"]
+    flap = parameters["flap"]
+    x0 = flap["position"]
+    time_step, steps = parameters["time_step"], parameters["steps"]
+    end_time = steps * time_step
+    fluid_spec = {
+        "dim": 2,
+        "mesh": {"generator": "blockMesh", "lower": [0.0, 0.0, 0.0], "upper": [length, height, cell],
+                 "cells": [round(length / cell), cells_across, 1]},
+        "boundaries": {"xmin": {"kind": "inlet", "profile": "uniform",
+                                "velocity": [parameters["inflow_velocity"], 0.0, 0.0]},
+                       "xmax": {"kind": "outlet"}, "ymin": {"kind": "wall"}, "ymax": {"kind": "wall"}},
+        "fluid": {"nu": fluid["nu"], "rho": fluid["rho"]},
+        "time": {"end_time": end_time, "delta_t": time_step, "write_interval": steps},
+    }
+    solid_sections = {
+        "Mesh": {"Dimension": 2, "Source": "rectangle", "Lower corner": [x0, 0.0],
+                 "Upper corner": [x0 + flap["width"], flap["height"]],
+                 "Subdivisions": [flap["cells_across"], round(flap["cells_across"] * flap["height"] / flap["width"])],
+                 "Global refinements": 0, "Polynomial degree": 1},
+        "Materials": {"Bodies": "solid", "solid": {
+            "Material law": "neo-Hookean", "Young's modulus": float(youngs_modulus),
+            "Poisson's ratio": float(flap["poisson_ratio"]),
+            "Density": float((density_ratio - 1.0) * fluid["rho"]), "Body force": "0; 0"}},
+        "Boundary conditions": {"Boundaries": "y_min",
+                                "y_min": {"Mechanical type": "displacement", "Displacement": "0; 0"}},
+        "Time": {"Scheme": "newmark", "End time": end_time, "Time step": time_step},
+        # A lighter-than-fluid flap has a negative mass matrix: K + c0 M is indefinite.
+        "Linear solver": {"Type": "direct"},
+        "Output": {"Base name": "solid", "Interval": steps,
+                   "Probes": f"tip: {x0 + flap['width'] / 2!r}, {flap['height']!r}"},
+    }
+    return {"fluid": fluid_spec, "solid": solid_sections,
+            "coupling": {"velocity_scale": parameters["inflow_velocity"], **coupling}}

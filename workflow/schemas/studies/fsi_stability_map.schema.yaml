@@ -1,0 +1,78 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: study kind fsi_stability_map (config/studies/<study>.yaml)
+description: >
+  The coupler's stability map: an elastic flap in channel flow (workflow/scripts/coupled_scenes.py,
+  flap_scene) over density ratios, Young's moduli and acceleration schemes.
+type: object
+additionalProperties: false
+required: [kind, description, scene, sweep, coupling]
+properties:
+  kind: {const: fsi_stability_map}
+  description: {type: string, minLength: 1}
+  scene:
+    type: object
+    additionalProperties: false
+    required: [length, height, cells_across, inflow_velocity, fluid, flap, time_step, steps]
+    properties:
+      length: {description: "channel length [m]", $ref: "#/$defs/positive_number"}
+      height: {description: "channel height [m]", $ref: "#/$defs/positive_number"}
+      cells_across: {description: "fluid cells over the height", type: integer, minimum: 4}
+      inflow_velocity: {description: "uniform inflow from t = 0 [m/s]", $ref: "#/$defs/positive_number"}
+      fluid:
+        type: object
+        additionalProperties: false
+        required: [nu, rho]
+        properties:
+          nu: {$ref: "#/$defs/positive_number"}
+          rho: {$ref: "#/$defs/positive_number"}
+      flap:
+        type: object
+        additionalProperties: false
+        required: [position, width, height, cells_across, poisson_ratio]
+        properties:
+          position: {description: "x of the flap's upstream side [m]", $ref: "#/$defs/positive_number"}
+          width: {$ref: "#/$defs/positive_number"}
+          height: {description: "below the channel height [m]", $ref: "#/$defs/positive_number"}
+          cells_across: {description: "solid cells across the flap", type: integer, minimum: 1}
+          poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+      time_step: {$ref: "#/$defs/positive_number"}
+      steps: {type: integer, minimum: 1}
+  sweep:
+    type: object
+    additionalProperties: false
+    required: [density_ratios, youngs_moduli, schemes]
+    properties:
+      density_ratios: {description: "rho_s / rho_f", type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"}}
+      youngs_moduli: {description: "[Pa]", type: array, minItems: 1, items: {$ref: "#/$defs/positive_number"}}
+      schemes: {type: array, minItems: 1, uniqueItems: true, items: {enum: [constant, aitken, iqn-ils]}}
+  coupling: {$ref: "#/$defs/coupling"}
+$defs:
+  positive_number: {type: number, exclusiveMinimum: 0}
+  coupling:
+    description: >
+      The coupler's options (coupler/solid_driver/coupling_options.hpp, where the defaults
+      are); the velocity scale of the residual is the wall velocity.
+    type: object
+    additionalProperties: false
+    properties:
+      transport: {enum: [files, mpi-ports]}
+      timeout_seconds: {description: "every wait on the partner [s]", $ref: "#/$defs/positive_number"}
+      acceleration:
+        type: object
+        additionalProperties: false
+        properties:
+          scheme: {enum: [constant, aitken, iqn-ils]}
+          initial_relaxation: {$ref: "#/$defs/positive_number"}
+          maximum_relaxation: {$ref: "#/$defs/positive_number"}
+          reused_time_steps: {type: integer, minimum: 0}
+          maximum_columns: {type: integer, minimum: 1}
+          filter_tolerance: {$ref: "#/$defs/positive_number"}
+      convergence:
+        type: object
+        additionalProperties: false
+        properties:
+          relative_tolerance: {type: number, minimum: 0}
+          absolute_tolerance: {type: number, minimum: 0}
+          maximum_iterations: {type: integer, minimum: 1}
+          stop_at_maximum_iterations: {type: boolean}
+          divergence_factor: {$ref: "#/$defs/positive_number"}
