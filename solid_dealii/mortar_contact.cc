@@ -137,8 +137,6 @@ namespace fsci::solid
     std::vector<double>                  local_values;
     const FiniteElement<dim>            &fe = dof_handler.get_fe();
     std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
-    const auto                           value_at =
-      [&](const types::global_dof_index dof) { return displacement(dof); };
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned() && cell->at_boundary())
         for (const unsigned int f : cell->face_indices())
@@ -154,7 +152,7 @@ namespace fsci::solid
               Point<dim> inside;
               for (const unsigned int v : cell->vertex_indices())
                 for (unsigned int d = 0; d < dim; ++d)
-                  inside[d] += (cell->vertex(v)[d] + value_at(dof(d, v))) /
+                  inside[d] += (cell->vertex(v)[d] + displacement(dof(d, v))) /
                                cell->n_vertices();
               local_indices.push_back(cell->face(f)->boundary_id());
               for (unsigned int d = 0; d < dim; ++d)
@@ -173,7 +171,7 @@ namespace fsci::solid
                   for (unsigned int d = 0; d < dim; ++d)
                     local_values.push_back(cell->vertex(v)[d]);
                   for (unsigned int d = 0; d < dim; ++d)
-                    local_values.push_back(value_at(dof(d, v)));
+                    local_values.push_back(displacement(dof(d, v)));
                   for (unsigned int d = 0; d < dim; ++d)
                     {
                       const types::global_dof_index index = dof(d, v);
@@ -183,7 +181,7 @@ namespace fsci::solid
                         dirichlet.is_constrained(index) && entries != nullptr &&
                             entries->empty() ?
                           dirichlet.get_inhomogeneity(index) -
-                            value_at(index) :
+                            displacement(index) :
                           std::numeric_limits<double>::quiet_NaN());
                     }
                 }
