@@ -153,9 +153,9 @@ namespace fsci::solid
       {
         // deal.II numbers the vertices of a cell lexicographically (x
         // fastest); gmsh walks each face around.
-        static const std::array<unsigned int, 4> quadrilateral = {0, 1, 3, 2};
+        static const std::array<unsigned int, 4> quadrilateral = {{0, 1, 3, 2}};
         static const std::array<unsigned int, 8> hexahedron    = {
-          0, 1, 3, 2, 4, 5, 7, 6};
+          {0, 1, 3, 2, 4, 5, 7, 6}};
         std::vector<std::int64_t> nodes;
         for (const auto &cell : heat.dof_handler().active_cell_iterators())
           if (cell->is_locally_owned())

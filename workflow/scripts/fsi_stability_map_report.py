@@ -99,7 +99,7 @@ def build(metrics_paths, study_name: str, study: dict):
                      or "nowhere")
     holds = (", ".join(f"rho_s/rho_f = {p['density_ratio']:g}, E = {kind.log_modulus(p['youngs_modulus'])} "
                        f"({p['iqn_ils_iterations_per_step']:.1f} iterations per step)"
-                       for p in found["iqn_ils_holds_there"]) or "at none of them")
+                       for p in found["iqn_ils_holds_there"]) or "none of them")
     scene = study["scene"]
     sections = [
         "<h2>The map</h2>",
@@ -109,7 +109,7 @@ def build(metrics_paths, study_name: str, study: dict):
         "<p>" + "<br>".join(lines) + "</p>",
         f"<p><b>Constant relaxation (&omega; = {study['coupling'].get('acceleration', {}).get('initial_relaxation', 0.5)})"
         f" fails</b> at {constant_text}.</p>",
-        f"<p><b>IQN-ILS converges there</b> at {holds}.</p>",
+        f"<p><b>Of those points IQN-ILS converges at</b> {holds}.</p>",
         "<p><b>IQN-ILS fails where constant relaxation converges</b> at "
         + (", ".join(f"rho_s/rho_f = {p['density_ratio']:g}, E = {kind.log_modulus(p['youngs_modulus'])}"
                      for p in found["iqn_ils_fails_where_constant_converges"]) or "no point") + ".</p>",
