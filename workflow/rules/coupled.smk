@@ -8,6 +8,7 @@
 import coupled_case  # noqa: E402 (workflow/scripts is on sys.path, see the Snakefile)
 import elastic_layer_couette  # noqa: E402
 import fsi_stability_map  # noqa: E402
+import thermal_fsi  # noqa: E402
 
 COUPLED_KINDS = {}
 
@@ -18,6 +19,7 @@ def register_coupled_kind(kind, module):
 
 register_coupled_kind("elastic_layer_couette", elastic_layer_couette)
 register_coupled_kind("fsi_stability_map", fsi_stability_map)
+register_coupled_kind("thermal_fsi", thermal_fsi)
 
 COUPLED_STUDIES = sorted(name for name, study in STUDIES.items() if study["kind"] in COUPLED_KINDS)
 
@@ -58,6 +60,7 @@ def coupled_study_metrics(wildcards):
 localrules:
     elastic_layer_couette_report,
     fsi_stability_map_report,
+    thermal_fsi_report,
 
 
 rule coupled_case:
@@ -132,3 +135,26 @@ rule fsi_stability_map_report:
         runtime=10,
     script:
         "../scripts/fsi_stability_map_report.py"
+
+
+rule thermal_fsi_report:
+    """report.html (the slab's order and errors against h and run time, every error against
+    its tolerance), summary.csv and the study-level metrics.json."""
+    input:
+        metrics=coupled_study_metrics,
+    output:
+        html="results/{study}/report.html",
+        csv="results/{study}/summary.csv",
+        metrics="results/{study}/metrics.json",
+    wildcard_constraints:
+        study=one_of(studies_of_kind("thermal_fsi")),
+    params:
+        study=lambda wildcards: STUDIES[wildcards.study],
+    log:
+        "results/{study}/logs/report.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/thermal_fsi_report.py"

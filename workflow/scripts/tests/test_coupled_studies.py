@@ -10,6 +10,7 @@ import elastic_layer_couette
 import fluid_case
 import fsi_stability_map
 import fsi_stability_map_report
+import thermal_fsi
 
 
 @pytest.fixture(scope="module")
@@ -90,3 +91,33 @@ def test_the_findings_name_where_constant_relaxation_fails_and_what_iqn_ils_does
     assert len(found["iqn_ils_holds_there"]) == light_points
     assert found["iqn_ils_fails_where_constant_converges"] == []
     assert found["verdicts"]["constant"]["diverged"] == light_points
+
+
+def test_thermal_cases_name_their_scene_and_resolution(load_shipped_study):
+    study = load_shipped_study("thermal_fsi")
+    cases = thermal_fsi.cases(study)
+    assert cases == [f"slab_r{j}" for j in range(len(study["slab"]["cells_across"]))] + \
+        [f"block_r{j}" for j in range(len(study["block"]["cells_across"]))]
+    for case in cases:
+        scene = thermal_fsi.scene(study, case)
+        fluid_case.normalise_spec({**scene["fluid"], "solver": "fictitiousDomainFoam",
+                                   "coupled_solid": {"heat": True}})
+        assert scene["coupling"]["exchange_heat"] is True
+    slab = thermal_fsi.scene(study, "slab_r0")["solid"]["Materials"]["solid"]
+    # The excess conductivity over the fluid's.
+    assert slab["Thermal conductivity"] == study["slab"]["solid"]["k"] - study["slab"]["fluid"]["k"]
+    with pytest.raises(ValueError, match="no case 'slab_r9'"):
+        thermal_fsi.scene(study, "slab_r9")
+
+
+def test_the_series_resistance_and_the_free_expansion():
+    reference = coupled_scenes.slab_conduction_reference(
+        {"height": 3.0, "below": 1.0, "slab": 1.0, "hot_temperature": 4.0, "cold_temperature": 0.0,
+         "fluid": {"k": 1.0}, "solid": {"k": 2.0}})
+    assert reference["heat_flux"] == pytest.approx(1.6)
+    assert reference["lower_surface_temperature"] == pytest.approx(2.4)
+    assert reference["upper_surface_temperature"] == pytest.approx(1.6)
+    expansion = coupled_scenes.heated_block_reference(
+        {"side": 2.0, "hot_temperature": 10.0, "cold_temperature": 0.0,
+         "solid": {"poisson_ratio": 0.25, "thermal_expansion": 1e-3}})
+    assert expansion["side_displacement"] == pytest.approx(0.025)

@@ -1,0 +1,133 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: study kind thermal_fsi (config/studies/<study>.yaml)
+description: >
+  Coupled heat scenes against closed forms (workflow/scripts/coupled_scenes.py): conduction
+  through a slab between fluid layers, a block heated through the fluid.
+type: object
+additionalProperties: false
+required: [kind, description, slab, block, coupling, references, report]
+properties:
+  kind: {const: thermal_fsi}
+  description: {type: string, minLength: 1}
+  slab:
+    type: object
+    additionalProperties: false
+    required: [length, height, below, slab, hot_temperature, cold_temperature, fluid, solid, time_step, end_time, cells_across]
+    properties:
+      length: {$ref: "#/$defs/positive_number"}
+      height: {$ref: "#/$defs/positive_number"}
+      below: {description: "fluid layer under the slab [m]", $ref: "#/$defs/positive_number"}
+      slab: {description: "slab thickness [m]", $ref: "#/$defs/positive_number"}
+      hot_temperature: {type: number}
+      cold_temperature: {type: number}
+      fluid:
+        type: object
+        additionalProperties: false
+        required: [nu, rho, cp, k]
+        properties:
+          nu: {$ref: "#/$defs/positive_number"}
+          rho: {$ref: "#/$defs/positive_number"}
+          cp: {$ref: "#/$defs/positive_number"}
+          k: {$ref: "#/$defs/positive_number"}
+      solid:
+        type: object
+        additionalProperties: false
+        required: [rho, cp, k, youngs_modulus]
+        properties:
+          rho: {$ref: "#/$defs/positive_number"}
+          cp: {$ref: "#/$defs/positive_number"}
+          k: {$ref: "#/$defs/positive_number"}
+          youngs_modulus: {$ref: "#/$defs/positive_number"}
+      time_step: {$ref: "#/$defs/positive_number"}
+      end_time: {$ref: "#/$defs/positive_number"}
+      cells_across: {type: array, minItems: 3, items: {type: integer, minimum: 4}}
+  block:
+    type: object
+    additionalProperties: false
+    required: [width, side, hot_temperature, cold_temperature, fluid, solid, time_step, end_time, cells_across]
+    properties:
+      width: {$ref: "#/$defs/positive_number"}
+      side: {$ref: "#/$defs/positive_number"}
+      hot_temperature: {type: number}
+      cold_temperature: {type: number}
+      fluid:
+        type: object
+        additionalProperties: false
+        required: [nu, rho, cp, k]
+        properties:
+          nu: {$ref: "#/$defs/positive_number"}
+          rho: {$ref: "#/$defs/positive_number"}
+          cp: {$ref: "#/$defs/positive_number"}
+          k: {$ref: "#/$defs/positive_number"}
+      solid:
+        type: object
+        additionalProperties: false
+        required: [rho, cp, k, youngs_modulus, poisson_ratio, thermal_expansion]
+        properties:
+          rho: {$ref: "#/$defs/positive_number"}
+          cp: {$ref: "#/$defs/positive_number"}
+          k: {$ref: "#/$defs/positive_number"}
+          youngs_modulus: {$ref: "#/$defs/positive_number"}
+          poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+          thermal_expansion: {$ref: "#/$defs/positive_number"}
+      time_step: {$ref: "#/$defs/positive_number"}
+      end_time: {$ref: "#/$defs/positive_number"}
+      cells_across: {type: array, minItems: 1, items: {type: integer, minimum: 4}}
+  coupling: {$ref: "#/$defs/coupling"}
+  references:
+    type: object
+    additionalProperties: false
+    required: [expected_order, order_tolerance, max_relative_error]
+    properties:
+      expected_order:
+        type: object
+        additionalProperties: false
+        required: [surface_temperature_error]
+        properties:
+          surface_temperature_error: {type: number}
+      order_tolerance: {$ref: "#/$defs/positive_number"}
+      max_relative_error:
+        type: object
+        additionalProperties: false
+        required: [surface_temperature_error, mid_slab_temperature_error, expansion_error, block_temperature_error]
+        properties:
+          surface_temperature_error: {$ref: "#/$defs/positive_number"}
+          mid_slab_temperature_error: {$ref: "#/$defs/positive_number"}
+          expansion_error: {$ref: "#/$defs/positive_number"}
+          block_temperature_error: {$ref: "#/$defs/positive_number"}
+  report:
+    type: object
+    additionalProperties: false
+    required: [fit_points]
+    properties:
+      fit_points: {type: integer, minimum: 2}
+$defs:
+  positive_number: {type: number, exclusiveMinimum: 0}
+  coupling:
+    description: >
+      The coupler's options (coupler/solid_driver/coupling_options.hpp, where the defaults
+      are); the velocity scale of the residual is the wall velocity.
+    type: object
+    additionalProperties: false
+    properties:
+      transport: {enum: [files, mpi-ports]}
+      timeout_seconds: {description: "every wait on the partner [s]", $ref: "#/$defs/positive_number"}
+      acceleration:
+        type: object
+        additionalProperties: false
+        properties:
+          scheme: {enum: [constant, aitken, iqn-ils]}
+          initial_relaxation: {$ref: "#/$defs/positive_number"}
+          maximum_relaxation: {$ref: "#/$defs/positive_number"}
+          reused_time_steps: {type: integer, minimum: 0}
+          maximum_columns: {type: integer, minimum: 1}
+          filter_tolerance: {$ref: "#/$defs/positive_number"}
+      convergence:
+        type: object
+        additionalProperties: false
+        properties:
+          relative_tolerance: {type: number, minimum: 0}
+          absolute_tolerance: {type: number, minimum: 0}
+          maximum_iterations: {type: integer, minimum: 1}
+          stop_at_maximum_iterations: {type: boolean}
+          divergence_factor: {$ref: "#/$defs/positive_number"}
