@@ -126,6 +126,29 @@ def heated_solid_material(solid: dict, fluid: dict) -> dict:
             "Body force": "0; 0"}
 
 
+def heated_channel_spec(parameters: dict, length: float, height: float, cells_across: int,
+                        wall_temperatures: tuple[float, float], initial_temperature: float) -> tuple[dict, int]:
+    """The fluid of the heat scenes: a 2D channel periodic in x, walls at rest at the lower and
+    upper temperature, the fluid of `parameters` at rest from `initial_temperature`, whole steps
+    of `time_step` up to `end_time`. Returns the spec and the number of steps."""
+    fluid = parameters["fluid"]
+    cell = height / cells_across
+    time_step = parameters["time_step"]
+    steps = max(1, math.ceil(parameters["end_time"] / time_step))
+    lower, upper = wall_temperatures
+    return {
+        "dim": 2,
+        "mesh": {"generator": "blockMesh", "lower": [0.0, 0.0, 0.0], "upper": [length, height, cell],
+                 "cells": [max(2, round(length / cell)), cells_across, 1]},
+        "boundaries": {"xmin": {"kind": "cyclic"}, "xmax": {"kind": "cyclic"},
+                       "ymin": {"kind": "wall", "temperature": lower},
+                       "ymax": {"kind": "wall", "temperature": upper}},
+        "fluid": {"nu": fluid["nu"], "rho": fluid["rho"]},
+        "heat": {"rho": fluid["rho"], "cp": fluid["cp"], "k": fluid["k"], "initial_temperature": initial_temperature},
+        "time": {"end_time": steps * time_step, "delta_t": time_step, "write_interval": steps},
+    }, steps
+
+
 def slab_conduction_reference(parameters: dict) -> dict:
     height, below, slab = parameters["height"], parameters["below"], parameters["slab"]
     fluid_k, solid_k = parameters["fluid"]["k"], parameters["solid"]["k"]
@@ -143,21 +166,10 @@ def slab_conduction_scene(parameters: dict, cells_across: int, coupling: dict) -
     below, slab = parameters["below"], parameters["slab"]
     fluid, solid = parameters["fluid"], parameters["solid"]
     cell = height / cells_across
-    time_step = parameters["time_step"]
-    steps = max(1, math.ceil(parameters["end_time"] / time_step))
-    end_time = steps * time_step
-    fluid_spec = {
-        "dim": 2,
-        "mesh": {"generator": "blockMesh", "lower": [0.0, 0.0, 0.0], "upper": [length, height, cell],
-                 "cells": [max(2, round(length / cell)), cells_across, 1]},
-        "boundaries": {"xmin": {"kind": "cyclic"}, "xmax": {"kind": "cyclic"},
-                       "ymin": {"kind": "wall", "temperature": parameters["hot_temperature"]},
-                       "ymax": {"kind": "wall", "temperature": parameters["cold_temperature"]}},
-        "fluid": {"nu": fluid["nu"], "rho": fluid["rho"]},
-        "heat": {"rho": fluid["rho"], "cp": fluid["cp"], "k": fluid["k"],
-                 "initial_temperature": parameters["cold_temperature"]},
-        "time": {"end_time": end_time, "delta_t": time_step, "write_interval": steps},
-    }
+    fluid_spec, steps = heated_channel_spec(
+        parameters, length, height, cells_across,
+        (parameters["hot_temperature"], parameters["cold_temperature"]), parameters["cold_temperature"])
+    time_step, end_time = parameters["time_step"], fluid_spec["time"]["end_time"]
     walls = {"Mechanical type": "displacement", "Displacement": "0; 0"}
     solid_sections = {
         "Mesh": {"Dimension": 2, "Source": "rectangle", "Lower corner": [0.0, below],
@@ -203,21 +215,9 @@ def heated_block_scene(parameters: dict, cells_across: int, coupling: dict) -> d
     fluid, solid = parameters["fluid"], parameters["solid"]
     hot, cold = parameters["hot_temperature"], parameters["cold_temperature"]
     cell = width / cells_across
-    time_step = parameters["time_step"]
-    steps = max(1, math.ceil(parameters["end_time"] / time_step))
-    end_time = steps * time_step
     low = 0.5 * (width - side)
-    fluid_spec = {
-        "dim": 2,
-        "mesh": {"generator": "blockMesh", "lower": [0.0, 0.0, 0.0], "upper": [width, width, cell],
-                 "cells": [cells_across, cells_across, 1]},
-        "boundaries": {"xmin": {"kind": "cyclic"}, "xmax": {"kind": "cyclic"},
-                       "ymin": {"kind": "wall", "temperature": hot},
-                       "ymax": {"kind": "wall", "temperature": hot}},
-        "fluid": {"nu": fluid["nu"], "rho": fluid["rho"]},
-        "heat": {"rho": fluid["rho"], "cp": fluid["cp"], "k": fluid["k"], "initial_temperature": hot},
-        "time": {"end_time": end_time, "delta_t": time_step, "write_interval": steps},
-    }
+    fluid_spec, steps = heated_channel_spec(parameters, width, width, cells_across, (hot, hot), hot)
+    time_step, end_time = parameters["time_step"], fluid_spec["time"]["end_time"]
     subdivisions = max(2, round(side / cell)) + 1
     solid_sections = {
         "Mesh": {"Dimension": 2, "Source": "rectangle", "Lower corner": [low, low],
