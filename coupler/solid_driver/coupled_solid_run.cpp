@@ -159,7 +159,7 @@ namespace fsci::coupler
         try
           {
             channel->send(mesh);
-            const Message reply = channel->receive();
+            const Message reply = channel->receive("ready");
             if (reply.kind == "error")
               {
                 failure = "fluid refused the solid: " + reply.texts.at("reason");
@@ -239,7 +239,7 @@ namespace fsci::coupler
         try
           {
             channel->send(state_message(step, iteration, unknowns));
-            const Message reaction = channel->receive();
+            const Message reaction = channel->receive("reaction");
             if (reaction.kind == "error")
               {
                 failure = "fluid stopped at step " + std::to_string(step) +
@@ -486,24 +486,18 @@ namespace fsci::coupler
         else
           std::cerr << "fsci-coupled-solid: stopped: " << reason << std::endl;
       }
+    // Every rank writes the same summary: rank 0's figures.
     std::map<std::string, double> values;
-    for (const auto &[name, value] : totals)
-      values[name] = value;
-    values = [&] {
-      // Every rank writes the same summary: rank 0's figures.
-      std::map<std::string, double> all;
-      for (const char *name : {"fluid_seconds",
-                               "solid_seconds",
-                               "transfer_seconds",
-                               "exchange_seconds",
-                               "force_conservation_defect_max"})
-        {
-          double value = values.count(name) ? values[name] : 0.;
-          MPI_Bcast(&value, 1, MPI_DOUBLE, 0, communicator);
-          all[name] = value;
-        }
-      return all;
-    }();
+    for (const char *name : {"fluid_seconds",
+                             "solid_seconds",
+                             "transfer_seconds",
+                             "exchange_seconds",
+                             "force_conservation_defect_max"})
+      {
+        double value = totals.count(name) ? totals.at(name) : 0.;
+        MPI_Bcast(&value, 1, MPI_DOUBLE, 0, communicator);
+        values[name] = value;
+      }
     values["coupling_iterations_total"] = total_iterations;
     const double accepted_steps = std::llround(solid.time() / solid.time_step());
     if (accepted_steps > 0)
